@@ -1,0 +1,49 @@
+<!-- Collaborative-carry world: floor, a light bar (< 1 kg), the collaborator's hand (a mocap
+     body coupled to the far end of the bar by a soft weld: a human arm's impedance), and the
+     robot. The robot-hand latches are welds that start inactive and are switched on when the
+     hands come within capture distance (m->eq_active in MuJoCo 2.2.2). -->
+<mujoco model="dlmsim_carry">
+  <compiler angle="radian" autolimits="true"/>
+  <option timestep="0.001" integrator="Euler" cone="pyramidal"/>
+  <size nconmax="200" njmax="600"/>
+  <visual>
+    <global offwidth="1280" offheight="720"/>
+    <quality shadowsize="2048"/>
+  </visual>
+  <include file="satyrr.xml"/>
+  <asset>
+    <texture name="grid" type="2d" builtin="checker" rgb1="0.32 0.34 0.36" rgb2="0.26 0.28 0.30" width="512" height="512"/>
+    <material name="floor" texture="grid" texrepeat="8 8" reflectance="0.1"/>
+  </asset>
+  <default>
+    <default class="world">
+      <geom contype="1" conaffinity="3" condim="3"/>
+    </default>
+  </default>
+  <worldbody>
+    <light name="sun" pos="0 0 6" dir="0 0.2 -1" directional="true" castshadow="true" diffuse="0.8 0.8 0.8"/>
+    <geom name="floor" class="world" type="plane" size="0 0 0.05" material="floor" friction="0.8 0.005 0.0001"/>
+    <camera name="overview" pos="-2.0 -3.5 3.0" xyaxes="0.87 -0.5 0 0.28 0.48 0.83"/>
+    <camera name="top" pos="1.0 0 7" xyaxes="1 0 0 0 1 0"/>
+    <!-- Bar: 1.2 m along x, 0.8 kg, held at hand height; its near end has two handles for
+         the robot's hands, its far end is held by the collaborator. -->
+    <body name="bar" pos="0.85 0 0.3">
+      <freejoint name="bar_root"/>
+      <geom name="bar_geom" type="capsule" size="0.02 0.6" quat="0.70710678 0 0.70710678 0" mass="0.6" rgba="0.8 0.8 0.2 1" contype="0" conaffinity="0"/>
+      <geom name="bar_crossbar" type="capsule" size="0.015 0.14" quat="0.70710678 0.70710678 0 0" pos="-0.55 0 0" mass="0.2" rgba="0.8 0.8 0.2 1" contype="0" conaffinity="0"/>
+      <site name="bar_handle_left" pos="-0.55 0.12 0" size="0.02"/>
+      <site name="bar_handle_right" pos="-0.55 -0.12 0" size="0.02"/>
+      <site name="bar_far_end" pos="0.6 0 0" size="0.02"/>
+      <site name="bar_centre" pos="0 0 0" size="0.015"/>
+    </body>
+    <body name="collaborator_hand" mocap="true" pos="1.45 0 0.3">
+      <geom name="collaborator_hand_geom" type="sphere" size="0.04" rgba="0.9 0.7 0.6 1" contype="0" conaffinity="0"/>
+    </body>
+  </worldbody>
+  <equality>
+    <!-- Soft weld: the collaborator's arm impedance (solref timeconst 0.05 s, damping ratio 1). -->
+    <weld name="collaborator_grip" body1="collaborator_hand" body2="bar" relpose="-0.6 0 0 1 0 0 0" solref="0.05 1" active="true"/>
+    <weld name="latch_left" body1="l_hand" body2="bar" relpose="0.55 -0.12 0 1 0 0 0" solref="0.02 1" active="false"/>
+    <weld name="latch_right" body1="r_hand" body2="bar" relpose="0.55 0.12 0 1 0 0 0" solref="0.02 1" active="false"/>
+  </equality>
+</mujoco>

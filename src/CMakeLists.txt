@@ -1,0 +1,7 @@
+# One library per room; a room lists its own sources in src/<room>/CMakeLists.txt.
+# Rooms in dependency order. Optional rooms are added when present.
+foreach(room core control plant hmi pilot scenario render sim app)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${room}/CMakeLists.txt)
+    add_subdirectory(${room})
+  endif()
+endforeach()

@@ -1,0 +1,8 @@
+add_library(dlmsim_app STATIC commands.cc)
+target_link_libraries(dlmsim_app PUBLIC dlmsim_sim nlohmann_json::nlohmann_json)
+target_compile_definitions(dlmsim_app PRIVATE DLMSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  DLMSIM_VERSION="${PROJECT_VERSION}")
+
+add_executable(dlmsim main.cc)
+target_link_libraries(dlmsim PRIVATE dlmsim_app CLI11::CLI11)
+set_target_properties(dlmsim PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

@@ -1,0 +1,213 @@
+#include "app/commands.h"
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+
+#include <mujoco/mujoco.h>
+#include <nlohmann/json.hpp>
+
+#include "control/cart_pole.h"
+#include "control/robot_controller.h"
+#include "core/error.h"
+#include "core/output.h"
+#include "scenario/scenario.h"
+#include "sim/simulation.h"
+
+#ifndef DLMSIM_SOURCE_DIR
+#define DLMSIM_SOURCE_DIR "."
+#endif
+#ifndef DLMSIM_VERSION
+#define DLMSIM_VERSION "0.0.0"
+#endif
+
+namespace dlmsim::app {
+namespace {
+
+using Json = nlohmann::ordered_json;
+
+// FNV-1a over the files that define the robot and world: a cheap, stable model hash.
+std::string ModelHash(const std::vector<std::string>& files) {
+  std::uint64_t h = 1469598103934665603ULL;
+  for (const auto& f : files) {
+    std::ifstream in(f, std::ios::binary);
+    std::stringstream ss;
+    ss << in.rdbuf();
+    for (const unsigned char c : ss.str()) {
+      h ^= c;
+      h *= 1099511628211ULL;
+    }
+  }
+  char buf[24];
+  std::snprintf(buf, sizeof(buf), "%016llx", static_cast<unsigned long long>(h));
+  return buf;
+}
+
+Json MatrixJson(const Eigen::MatrixXd& m) {
+  Json rows = Json::array();
+  for (int i = 0; i < m.rows(); ++i) {
+    Json row = Json::array();
+    for (int j = 0; j < m.cols(); ++j) row.push_back(m(i, j));
+    rows.push_back(row);
+  }
+  return rows;
+}
+
+void PrintTable(const std::string& name, const sim::RunResult& r, const std::string& out_dir, std::ostream& os) {
+  os << "scenario " << name << "  (" << r.sim_time_s << " s simulated)\n";
+  char line[256];
+  std::snprintf(line, sizeof(line), "  %-22s %-5s %12s %12s  %s\n", "criterion", "", "value", "limit", "unit");
+  os << line;
+  for (const auto& c : r.report.criteria) {
+    std::snprintf(line, sizeof(line), "  %-22s %-5s %12.4g %12.4g  %s\n", c.name.c_str(), c.pass ? "PASS" : "FAIL",
+                  c.value, c.limit, c.unit.c_str());
+    os << line;
+  }
+  std::string verdict = r.error ? "error" : r.verdict.verdict;
+  os << "verdict: " << verdict;
+  if (r.error)
+    os << " (" << r.error_reason << ")";
+  else if (!r.verdict.reason.empty())
+    os << " (" << r.verdict.reason << ")";
+  os << "\nresults: " << out_dir << "\n";
+}
+
+}  // namespace
+
+std::string DefaultScenarioPath() { return std::string(DLMSIM_SOURCE_DIR) + "/scenarios/station_keeping.yaml"; }
+
+int RunCommand(const RunOptions& o) {
+  const auto wall_start = std::chrono::steady_clock::now();
+  const std::string path = o.scenario.empty() ? DefaultScenarioPath() : o.scenario;
+  const scenario::Scenario s = scenario::LoadScenario(path, o.overrides);
+  const std::string name = scenario::ScenarioName(s);
+  const std::string out_dir =
+      o.out_dir.empty() ? std::string(DLMSIM_SOURCE_DIR) + "/results/" + name + "-" + UtcStamp() : o.out_dir;
+  EnsureWritableDir(out_dir);  // before the simulation starts: fail fast on a bad output
+
+  const sim::Paths paths = sim::DefaultPaths();
+  sim::Simulation simulation(s, paths);
+  if (!o.save_model.empty()) {
+    char err[512] = "";
+    const std::string tmp = o.save_model + ".tmp";
+    if (!mj_saveLastXML(tmp.c_str(), simulation.plant().model(), err, sizeof(err)) ||
+        std::rename(tmp.c_str(), o.save_model.c_str()) != 0) {
+      throw InputError(o.save_model + ": cannot save the compiled model: " + err);
+    }
+  }
+  sim::RunResult r;
+  try {
+    r = simulation.Run();
+  } catch (const RuntimeError& e) {
+    r.error = true;
+    r.error_reason = e.what();
+  }
+  const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+
+  Json j;
+  j["scenario"] = name;
+  j["scenario_file"] = s.file;
+  j["verdict"] = r.error ? "error" : r.verdict.verdict;
+  j["reason"] = r.error ? r.error_reason : r.verdict.reason;
+  if (!s.expect.verdict.empty()) {
+    j["expect"] = {{"verdict", s.expect.verdict}, {"failing", s.expect.failing}, {"met", r.verdict.expectation_met}};
+  }
+  Json crit = Json::array();
+  for (const auto& c : r.report.criteria) {
+    Json cj = {{"name", c.name}, {"pass", c.pass}, {"value", c.value}, {"limit", c.limit}, {"unit", c.unit}};
+    if (!c.pass) cj["reason"] = c.reason;
+    crit.push_back(cj);
+  }
+  j["criteria"] = crit;
+  Json metrics = Json::object();
+  for (const auto& [k, v] : r.report.metrics) metrics[k] = v;
+  j["metrics"] = metrics;
+  Json sw = Json::array();
+  const char* mapping[3] = {"s", "y", "a"};
+  for (const auto& e : r.switches) {
+    sw.push_back({{"t", e.time_s},
+                  {"mapping", mapping[static_cast<int>(e.mapping)]},
+                  {"from", e.from == Mode::kP ? "P" : "D"},
+                  {"to", e.to == Mode::kP ? "P" : "D"},
+                  {"torque_before_nm", e.torque_before_nm},
+                  {"torque_after_nm", e.torque_after_nm}});
+  }
+  j["switches"] = sw;
+  j["sim_time_s"] = r.sim_time_s;
+  j["wall_time_s"] = wall_s;
+  j["seed"] = s.seed;
+  j["overrides"] = o.overrides;
+  j["versions"] = {{"dlmsim", DLMSIM_VERSION}, {"mujoco", mj_versionString()}};
+  j["model_hash"] = ModelHash({paths.model_dir + "/satyrr.xml", paths.model_dir + "/scene_" + s.scene + ".xml",
+                               paths.model_dir + "/hmi.xml", paths.urdf});
+
+  WriteFileAtomic(out_dir + "/log.csv", simulation.log().ToCsv());
+  WriteFileAtomic(out_dir + "/summary.json", j.dump(2) + "\n");
+  if (!o.quiet) PrintTable(name, r, out_dir, std::cout);
+  if (r.error) return kExitRuntime;
+  return r.verdict.verdict == "pass" ? kExitPass : kExitFail;
+}
+
+int GainsCommand(const GainsOptions& o) {
+  const std::string path = o.scenario.empty() ? DefaultScenarioPath() : o.scenario;
+  const scenario::Scenario s = scenario::LoadScenario(path, o.overrides);
+  (void)s;
+  const sim::Paths paths = sim::DefaultPaths();
+  const control::RobotModel model = control::RobotModel::FromUrdfFile(paths.urdf);
+  const control::ControllerConfig cc = control::DefaultControllerConfig(model);
+  const control::SagittalDesign d =
+      control::DesignSagittal(model.body(), cc.vel_weights, cc.dcm_q_diag, cc.dcm_r, cc.dt_s);
+  Json j;
+  j["state"] = {"x", "theta", "dx", "dtheta"};
+  j["input"] = "wheel force F (N); wheel torque = F * r_w split equally";
+  j["A"] = MatrixJson(d.vel.model.A);
+  j["B"] = MatrixJson(d.vel.model.B);
+  j["Q"] = MatrixJson(d.vel.Q);
+  j["R"] = MatrixJson(Eigen::MatrixXd::Constant(1, 1, d.vel.R));
+  j["K_vel"] = MatrixJson(d.vel.K);
+  j["dt"] = d.vel.dt_s;
+  j["discrete"] = d.vel.discrete;
+  j["converged"] = d.vel.converged && d.dcm_converged;
+  j["dcm"] = {{"state", {"theta", "dtheta"}},
+              {"A", MatrixJson(d.dcm_A)},
+              {"B", MatrixJson(d.dcm_B)},
+              {"Q", MatrixJson(d.dcm_Q)},
+              {"R", MatrixJson(Eigen::MatrixXd::Constant(1, 1, d.dcm_R))}};
+  Eigen::RowVector4d k_dcm4(0.0, d.K_dcm(0), 0.0, d.K_dcm(1));
+  j["K_DCM"] = MatrixJson(k_dcm4);
+  const auto& b = model.body();
+  j["model"] = {{"total_mass_kg", b.total_mass_kg},
+                {"com_height_m", b.com_height_m},
+                {"body_mass_kg", b.body_mass_kg},
+                {"body_com_height_m", b.body_com_height_m},
+                {"pitch_inertia_axle", b.body_pitch_inertia_axle},
+                {"wheel_radius_m", b.wheel_radius_m},
+                {"track_m", b.track_m},
+                {"yaw_inertia", b.yaw_inertia},
+                {"omega_r", cc.loco.omega_r}};
+  if (o.json) {
+    std::cout << j.dump(2) << "\n";
+  } else {
+    std::cout << "K_vel = " << d.vel.K << "\nK_DCM = " << d.K_dcm << "\n";
+  }
+  return kExitPass;
+}
+
+int ValidateCommand(const std::vector<std::string>& files) {
+  int bad = 0;
+  for (const auto& f : files) {
+    try {
+      scenario::LoadScenario(f, {});
+      std::cout << f << ": ok\n";
+    } catch (const InputError& e) {
+      std::cerr << "dlmsim: " << e.what() << "\n";
+      ++bad;
+    }
+  }
+  return bad ? kExitInput : kExitPass;
+}
+
+}  // namespace dlmsim::app

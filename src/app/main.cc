@@ -1,0 +1,75 @@
+// dlmsim — one program, subcommands (DESIGN.md §5).
+#include <unistd.h>
+
+#include <cstdio>
+#include <iostream>
+
+#include <mujoco/mujoco.h>
+#include <CLI/CLI.hpp>
+
+#include "app/commands.h"
+#include "core/error.h"
+
+namespace {
+
+// MuJoCo's default error handler calls exit(1), which would read as a graded failure.
+void MujocoError(const char* msg) {
+  std::fprintf(stderr, "dlmsim: MuJoCo error: %s\n", msg);
+  std::fflush(stderr);
+  _exit(dlmsim::kExitRuntime);
+}
+
+// Warnings go to stderr; the run detects bad states itself from mjData's warning counters.
+void MujocoWarning(const char* msg) { std::fprintf(stderr, "dlmsim: MuJoCo warning: %s\n", msg); }
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  mju_user_error = MujocoError;
+  mju_user_warning = MujocoWarning;
+
+  CLI::App app{"dlmsim: bilateral teleoperation testbed for a wheeled humanoid (Dynamic Loco-Manipulation)"};
+  app.require_subcommand(1);
+
+  dlmsim::app::RunOptions run;
+  auto* run_cmd = app.add_subcommand("run", "Run one scenario and grade it");
+  run_cmd->add_option("scenario", run.scenario, "Scenario YAML (default: the default scenario)");
+  run_cmd->add_option("--out", run.out_dir, "Output directory (default results/<scenario>-<UTC>/)");
+  run_cmd->add_option("--set", run.overrides, "Override a scenario key: key=value (value is YAML)")
+      ->take_all()
+      ->allow_extra_args(false);
+  run_cmd->add_option("--save-model", run.save_model, "Write the compiled MJCF of the run (for mujoco-simulate)");
+  run_cmd->add_flag("--quiet", run.quiet, "Do not print the verdict table");
+
+  dlmsim::app::GainsOptions gains;
+  auto* gains_cmd = app.add_subcommand("gains", "Print the linearised model and the designed LQR gains");
+  gains_cmd->add_option("scenario", gains.scenario, "Scenario YAML");
+  gains_cmd->add_option("--set", gains.overrides, "Override a scenario key")->take_all()->allow_extra_args(false);
+  gains_cmd->add_flag("--json", gains.json, "Print as JSON");
+
+  std::vector<std::string> files;
+  auto* validate_cmd = app.add_subcommand("validate", "Check scenario files without running them");
+  validate_cmd->add_option("files", files, "Files to check")->required();
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int code = app.exit(e);
+    return code == 0 ? 0 : dlmsim::kExitInput;
+  }
+  try {
+    if (*run_cmd) return dlmsim::app::RunCommand(run);
+    if (*gains_cmd) return dlmsim::app::GainsCommand(gains);
+    if (*validate_cmd) return dlmsim::app::ValidateCommand(files);
+  } catch (const dlmsim::InputError& e) {
+    std::cerr << "dlmsim: " << e.what() << "\n";
+    return dlmsim::kExitInput;
+  } catch (const dlmsim::RuntimeError& e) {
+    std::cerr << "dlmsim: " << e.what() << "\n";
+    return dlmsim::kExitRuntime;
+  } catch (const std::exception& e) {
+    std::cerr << "dlmsim: internal error: " << e.what() << "\n";
+    return dlmsim::kExitRuntime;
+  }
+  return dlmsim::kExitInput;
+}

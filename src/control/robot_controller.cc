@@ -1,0 +1,149 @@
+#include "control/robot_controller.h"
+
+#include <cmath>
+
+namespace dlmsim::control {
+
+ControllerConfig DefaultControllerConfig(const RobotModel& model) {
+  ControllerConfig c;
+  const BodyParameters& b = model.body();
+  c.loco.yaw_inertia = b.yaw_inertia;
+  c.loco.wheel_radius_m = b.wheel_radius_m;
+  c.loco.track_m = b.track_m;
+  c.loco.omega_r = std::sqrt(kGravity / b.com_height_m);
+  c.feedback.gamma_r_n = b.total_mass_kg * kGravity;
+  return c;
+}
+
+RobotController::RobotController(const RobotModel& model, const ControllerConfig& config)
+    : model_(model),
+      config_(config),
+      design_(DesignSagittal(model.body(), config.vel_weights, config.dcm_q_diag, config.dcm_r, config.dt_s)),
+      estimator_(config.loco.wheel_radius_m),
+      sagittal_(design_, config.loco),
+      yaw_(config.loco),
+      arms_(model, config.arm) {}
+
+void RobotController::Reset(const RobotSensors& s) {
+  estimator_.Reset(s);
+  estimator_.Update(s, LeanOffset(s), &status_.base);
+  sagittal_.ResetPosition(status_.base);
+  yaw_.ResetOffset(status_.base.yaw_rad, 0.0);
+  started_ = true;
+}
+
+double RobotController::LeanOffset(const RobotSensors& s) const {
+  // Pitch that puts the body CoM (which moves with the arms) over the axle.
+  const Eigen::Vector3d c = model_.BodyCom(s.arm_q_rad);
+  return -std::atan2(c.x(), c.z());
+}
+
+void RobotController::RecordSwitch(const SwitchEvent& e) {
+  if (switch_count_ >= kMaxSwitches) {
+    switch_overflow_ = true;
+    return;
+  }
+  switches_[switch_count_++] = e;
+}
+
+void RobotController::ApplyModeChanges(const HmiSample& h) {
+  // Mode changes take effect at the start of a control update (prepared off the hot path,
+  // applied at the update boundary), so the step is computed wholly under one law.
+  const BaseState& b = status_.base;
+  if (h.u_s != status_.u_s) {
+    SwitchEvent e{0.0, Mapping::kSagittal,  status_.u_s, h.u_s, last_sagittal_torque_nm_, 0.0,
+                  0.0, sagittal_.x_des_m(), 0.0};
+    SagittalController old_law = sagittal_;
+    e.torque_old_law_nm =
+        old_law.Update(status_.u_s, b, h.theta_h_rad, h.dtheta_h_rad_s, config_.dt_s) * config_.loco.wheel_radius_m;
+    if (status_.u_s == Mode::kD && h.u_s == Mode::kP) sagittal_.ResetPosition(b);  // Eq. 6
+    e.ref_after = sagittal_.x_des_m();
+    status_.u_s = h.u_s;
+    RecordSwitch(e);
+    pending_s_ = switch_count_ - 1;
+  }
+  if (h.u_y != status_.u_y) {
+    SwitchEvent e{0.0, Mapping::kYaw, status_.u_y, h.u_y, last_yaw_torque_nm_, 0.0, 0.0, yaw_.yaw_des_rad(), 0.0};
+    YawController old_law = yaw_;
+    e.torque_old_law_nm = old_law.Update(status_.u_y, b, h.phi_h_rad, h.dphi_h_rad_s);
+    e.ref_before = status_.u_y == Mode::kP ? yaw_.yaw_des_rad() : b.yaw_rad;
+    if (status_.u_y == Mode::kD && h.u_y == Mode::kP) yaw_.ResetOffset(b.yaw_rad, h.phi_h_rad);  // Eq. 12
+    status_.u_y = h.u_y;
+    e.ref_after = h.u_y == Mode::kP ? config_.loco.k_y * h.phi_h_rad + yaw_.offset_rad() : b.yaw_rad;
+    RecordSwitch(e);
+    pending_y_ = switch_count_ - 1;
+  }
+  if (h.u_a != status_.u_a) {
+    SwitchEvent e{0.0, Mapping::kArms, status_.u_a, h.u_a, 0.0, 0.0, 0.0, 0.0, 0.0};
+    status_.u_a = h.u_a;
+    RecordSwitch(e);
+  }
+}
+
+void RobotController::Update(const RobotSensors& s, const HmiSample& h, Command* cmd, HapticFeedback* fb) {
+  if (!started_) Reset(s);
+  const double dt = config_.dt_s;
+  estimator_.Update(s, LeanOffset(s), &status_.base);
+  const BaseState& b = status_.base;
+  const int first_new_switch = switch_count_;
+  ApplyModeChanges(h);
+  for (int i = first_new_switch; i < switch_count_; ++i) switches_[i].time_s = s.time_s;
+
+  if (!status_.fallen && std::abs(b.theta_rad) > config_.fall_pitch_rad) {
+    status_.fallen = true;
+    status_.fall_time_s = s.time_s;
+  }
+
+  const double r = config_.loco.wheel_radius_m;
+  if (status_.fallen) {
+    // Safe state: wheels damped, arms holding where they are with gravity compensation.
+    for (int w = 0; w < 2; ++w) cmd->wheel_torque_nm[w] = -config_.fallen_wheel_damping * s.wheel_rate_rad_s[w];
+    status_.wheel_force_n = status_.sagittal_torque_nm = status_.yaw_torque_nm = 0.0;
+  } else {
+    const double force = sagittal_.Update(status_.u_s, b, h.theta_h_rad, h.dtheta_h_rad_s, dt);
+    const double tau_y = yaw_.Update(status_.u_y, b, h.phi_h_rad, h.dphi_h_rad_s);
+    status_.wheel_force_n = force;
+    status_.sagittal_torque_nm = force * r;
+    status_.yaw_torque_nm = tau_y;
+    // Sagittal torque split equally; yaw torque added differentially (+ turns left).
+    cmd->wheel_torque_nm[0] = 0.5 * status_.sagittal_torque_nm - tau_y;
+    cmd->wheel_torque_nm[1] = 0.5 * status_.sagittal_torque_nm + tau_y;
+  }
+  if (pending_s_ >= 0) {
+    switches_[pending_s_].torque_after_nm = status_.sagittal_torque_nm;
+    pending_s_ = -1;
+  }
+  if (pending_y_ >= 0) {
+    switches_[pending_y_].torque_after_nm = status_.yaw_torque_nm;
+    pending_y_ = -1;
+  }
+  last_sagittal_torque_nm_ = status_.sagittal_torque_nm;
+  last_yaw_torque_nm_ = status_.yaw_torque_nm;
+
+  // Arms: gravity in the torso frame from the IMU attitude (legs are rigid).
+  const Eigen::Matrix3d r_root = (Eigen::AngleAxisd(s.pitch_rad, Eigen::Vector3d::UnitY()) *
+                                  Eigen::AngleAxisd(s.roll_rad, Eigen::Vector3d::UnitX()))
+                                     .toRotationMatrix();
+  const Eigen::Matrix3d r_torso = r_root * model_.root_to_torso().linear();
+  const Eigen::Vector3d g_torso = r_torso.transpose() * Eigen::Vector3d(0.0, 0.0, -kGravity);
+  for (int a = 0; a < kArms; ++a) {
+    ArmVector q_des = h.arm_q_rad[a];
+    arms_.ClampToRange(a, &q_des);
+    const ArmVector zero{};
+    if (status_.fallen) q_des = s.arm_q_rad[a];
+    arms_.JointPd(a, q_des, zero, s.arm_q_rad[a], s.arm_dq_rad_s[a], g_torso, &cmd->arm_torque_nm[a]);
+  }
+
+  status_.x_des_m = sagittal_.x_des_m();
+  status_.dx_des_m_s = sagittal_.dx_des_m_s();
+  status_.yaw_des_rad = yaw_.yaw_des_rad();
+  status_.theta_des_rad = sagittal_.theta_des_rad();
+  // DCMs of Eq. 3 / Eq. 4 from the robot's pitch and the operator's sample.
+  status_.xi_r = b.theta_rad + b.dtheta_rad_s / config_.loco.omega_r;
+  status_.xi_h = h.theta_h_rad + h.dtheta_h_rad_s / config_.loco.omega_h;
+  fb->time_s = s.time_s;
+  fb->force_x_n = SagittalFeedbackForce(config_.feedback, status_.xi_r, status_.xi_h, 0.0);
+  fb->moment_z_nm = 0.0;
+}
+
+}  // namespace dlmsim::control

@@ -1,0 +1,335 @@
+#include "core/schema.h"
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+#include "core/error.h"
+
+namespace dlmsim {
+namespace {
+
+constexpr std::size_t kMaxFileBytes = 1 << 20;
+
+std::string Shown(const YAML::Node& n) {
+  if (n.IsScalar()) {
+    std::string s = n.Scalar();
+    if (s.size() > 40) s = s.substr(0, 40) + "...";
+    return "'" + s + "'";
+  }
+  if (n.IsSequence()) return "a list";
+  if (n.IsMap()) return "a mapping";
+  return "nothing";
+}
+
+[[noreturn]] void Fail(const std::string& where, const std::string& key, const std::string& expect,
+                       const YAML::Node& got) {
+  throw InputError(where + ": " + key + ": expected " + expect + ", got " + Shown(got));
+}
+
+std::string RangeText(double min, double max) {
+  std::ostringstream s;
+  s << "[" << min << ", " << max << "]";
+  return s.str();
+}
+
+bool ParseDouble(const YAML::Node& n, double* out) {
+  if (!n.IsScalar()) return false;
+  try {
+    *out = n.as<double>();
+  } catch (const YAML::Exception&) {
+    return false;
+  }
+  return true;
+}
+
+// Validates UTF-8 and finds the first tab used for indentation; returns "" when clean.
+std::string CheckText(const std::string& text) {
+  int line = 1;
+  bool at_line_start = true;
+  for (std::size_t i = 0; i < text.size();) {
+    const unsigned char c = static_cast<unsigned char>(text[i]);
+    if (c == '\n') {
+      ++line;
+      at_line_start = true;
+      ++i;
+      continue;
+    }
+    if (c == '\t' && at_line_start) return std::to_string(line) + ": tab in indentation (YAML indents with spaces)";
+    if (c != ' ') at_line_start = false;
+    if (c == 0) return std::to_string(line) + ": NUL byte (not a text file)";
+    int extra = 0;
+    if (c < 0x80) {
+      extra = 0;
+    } else if ((c & 0xE0) == 0xC0 && c >= 0xC2) {
+      extra = 1;
+    } else if ((c & 0xF0) == 0xE0) {
+      extra = 2;
+    } else if ((c & 0xF8) == 0xF0 && c <= 0xF4) {
+      extra = 3;
+    } else {
+      return std::to_string(line) + ": not valid UTF-8";
+    }
+    for (int k = 1; k <= extra; ++k) {
+      if (i + k >= text.size() || (static_cast<unsigned char>(text[i + k]) & 0xC0) != 0x80) {
+        return std::to_string(line) + ": not valid UTF-8";
+      }
+    }
+    if (extra >= 2) {
+      // No overlong forms, no UTF-16 surrogates, nothing beyond U+10FFFF.
+      const unsigned char c1 = static_cast<unsigned char>(text[i + 1]);
+      const bool bad =
+          (c == 0xE0 && c1 < 0xA0) || (c == 0xED && c1 > 0x9F) || (c == 0xF0 && c1 < 0x90) || (c == 0xF4 && c1 > 0x8F);
+      if (bad) return std::to_string(line) + ": not valid UTF-8";
+    }
+    i += 1 + extra;
+  }
+  return "";
+}
+
+}  // namespace
+
+std::string Where(const std::string& file, const YAML::Node& node) {
+  const YAML::Mark m = node.Mark();
+  if (m.line < 0) return file;
+  return file + ":" + std::to_string(m.line + 1);
+}
+
+YAML::Node LoadYamlString(const std::string& text, const std::string& source) {
+  const std::string bad = CheckText(text);
+  if (!bad.empty()) throw InputError(source + ":" + bad);
+  try {
+    std::vector<YAML::Node> docs = YAML::LoadAll(text);
+    if (docs.size() > 1) {
+      throw InputError(Where(source, docs[1]) + ": a second YAML document ('---'); a file holds one document");
+    }
+    return docs.empty() ? YAML::Node() : docs[0];
+  } catch (const YAML::Exception& e) {
+    const int line = e.mark.line >= 0 ? e.mark.line + 1 : 0;
+    throw InputError(source + (line > 0 ? ":" + std::to_string(line) : "") + ": YAML syntax error: " + e.msg);
+  }
+}
+
+YAML::Node LoadYamlFile(const std::string& path, const char* what) {
+  std::error_code ec;
+  if (std::filesystem::exists(path, ec) && !std::filesystem::is_regular_file(path, ec)) {
+    throw InputError(path + ": not a regular file (expected a " + std::string(what) + " file)");
+  }
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path + ": cannot open " + what + " file");
+  in.seekg(0, std::ios::end);
+  const auto size = static_cast<std::size_t>(std::max<std::streamoff>(0, in.tellg()));
+  if (size > kMaxFileBytes) {
+    throw InputError(path + ": file is " + std::to_string(size) + " bytes; " + what + " files are limited to 1 MiB");
+  }
+  in.seekg(0);
+  std::string text(size, '\0');
+  in.read(text.data(), static_cast<std::streamsize>(size));
+  const YAML::Node root = LoadYamlString(text, path);
+  if (!root || root.IsNull())
+    throw InputError(path + ": empty " + std::string(what) + " file (expected a YAML mapping)");
+  if (!root.IsMap()) throw InputError(Where(path, root) + ": expected a YAML mapping of keys at the top level");
+  return root;
+}
+
+void Schema::Number(const std::string& key, double* target, double min, double max) {
+  const std::string expect = "a number in " + RangeText(min, max);
+  fields_.push_back({key, expect, [=](const YAML::Node& n, const std::string& where) {
+                       double v;
+                       if (!ParseDouble(n, &v)) Fail(where, key, expect, n);
+                       if (!std::isfinite(v)) Fail(where, key, "a finite number in " + RangeText(min, max), n);
+                       if (v < min || v > max) Fail(where, key, expect, n);
+                       *target = v;
+                     }});
+}
+
+void Schema::Integer(const std::string& key, std::int64_t* target, std::int64_t min, std::int64_t max) {
+  const std::string expect = "an integer in " + RangeText(static_cast<double>(min), static_cast<double>(max));
+  fields_.push_back({key, expect, [=](const YAML::Node& n, const std::string& where) {
+                       std::int64_t v;
+                       try {
+                         if (!n.IsScalar()) Fail(where, key, expect, n);
+                         v = n.as<std::int64_t>();
+                       } catch (const YAML::Exception&) {
+                         Fail(where, key, expect, n);
+                       }
+                       if (v < min || v > max) Fail(where, key, expect, n);
+                       *target = v;
+                     }});
+}
+
+void Schema::Unsigned(const std::string& key, std::uint64_t* target) {
+  const std::string expect = "a non-negative integer";
+  fields_.push_back({key, expect, [=](const YAML::Node& n, const std::string& where) {
+                       if (!n.IsScalar() || n.Scalar().empty() || n.Scalar()[0] == '-') Fail(where, key, expect, n);
+                       try {
+                         *target = n.as<std::uint64_t>();
+                       } catch (const YAML::Exception&) {
+                         Fail(where, key, expect, n);
+                       }
+                     }});
+}
+
+void Schema::Bool(const std::string& key, bool* target) {
+  const std::string expect = "true or false";
+  fields_.push_back({key, expect, [=](const YAML::Node& n, const std::string& where) {
+                       try {
+                         if (!n.IsScalar()) Fail(where, key, expect, n);
+                         *target = n.as<bool>();
+                       } catch (const YAML::Exception&) {
+                         Fail(where, key, expect, n);
+                       }
+                     }});
+}
+
+void Schema::String(const std::string& key, std::string* target) {
+  const std::string expect = "a string";
+  fields_.push_back({key, expect, [=](const YAML::Node& n, const std::string& where) {
+                       if (!n.IsScalar()) Fail(where, key, expect, n);
+                       *target = n.Scalar();
+                     }});
+}
+
+void Schema::Enum(const std::string& key, std::string* target, const std::vector<std::string>& options) {
+  std::string expect = "one of";
+  for (const auto& o : options) expect += " " + o;
+  fields_.push_back({key, expect, [=](const YAML::Node& n, const std::string& where) {
+                       if (!n.IsScalar()) Fail(where, key, expect, n);
+                       for (const auto& o : options) {
+                         if (n.Scalar() == o) {
+                           *target = o;
+                           return;
+                         }
+                       }
+                       Fail(where, key, expect, n);
+                     }});
+}
+
+void Schema::Vec3(const std::string& key, std::array<double, 3>* target, double min, double max) {
+  const std::string expect = "a list of 3 numbers in " + RangeText(min, max);
+  fields_.push_back({key, expect, [=](const YAML::Node& n, const std::string& where) {
+                       if (!n.IsSequence() || n.size() != 3) Fail(where, key, expect, n);
+                       std::array<double, 3> v;
+                       for (std::size_t i = 0; i < 3; ++i) {
+                         if (!ParseDouble(n[i], &v[i]) || !std::isfinite(v[i]) || v[i] < min || v[i] > max) {
+                           Fail(where, key + "[" + std::to_string(i) + "]", "a finite number in " + RangeText(min, max),
+                                n[i]);
+                         }
+                       }
+                       *target = v;
+                     }});
+}
+
+void Schema::StringList(const std::string& key, std::vector<std::string>* target) {
+  const std::string expect = "a list of strings";
+  fields_.push_back({key, expect, [=](const YAML::Node& n, const std::string& where) {
+                       if (!n.IsSequence()) Fail(where, key, expect, n);
+                       std::vector<std::string> v;
+                       for (const auto& e : n) {
+                         if (!e.IsScalar()) Fail(where, key, expect, e);
+                         v.push_back(e.Scalar());
+                       }
+                       *target = std::move(v);
+                     }});
+}
+
+const SchemaField* Schema::Find(const std::string& key) const {
+  for (const auto& f : fields_) {
+    if (f.key == key) return &f;
+  }
+  return nullptr;
+}
+
+bool Schema::IsSection(const std::string& prefix) const {
+  const std::string p = prefix + ".";
+  for (const auto& f : fields_) {
+    if (f.key.compare(0, p.size(), p) == 0) return true;
+  }
+  return false;
+}
+
+void Schema::Walk(const YAML::Node& node, const std::string& prefix, const std::string& file) const {
+  std::set<std::string> seen;
+  for (const auto& kv : node) {
+    const YAML::Node& k = kv.first;
+    if (!k.IsScalar()) throw InputError(Where(file, k) + ": keys must be plain strings");
+    const std::string name = k.Scalar();
+    if (name.find('.') != std::string::npos) {
+      throw InputError(Where(file, k) + ": key '" + name + "' contains '.'; nest it as a mapping instead");
+    }
+    const std::string key = prefix.empty() ? name : prefix + "." + name;
+    if (!seen.insert(name).second) throw InputError(Where(file, k) + ": " + key + ": duplicate key");
+    const YAML::Node& v = kv.second;
+    if (const SchemaField* f = Find(key)) {
+      const std::string where = Where(file, v.IsNull() ? k : v);
+      f->apply(v, where);
+      NoteSource(key, where);
+      continue;
+    }
+    if (IsSection(key)) {
+      if (!v.IsMap()) throw InputError(Where(file, k) + ": " + key + ": expected a mapping of keys, got " + Shown(v));
+      Walk(v, key, file);
+      continue;
+    }
+    // Name the keys that would have been valid here.
+    std::string valid;
+    std::set<std::string> names;
+    const std::string p = prefix.empty() ? "" : prefix + ".";
+    for (const auto& f : fields_) {
+      if (f.key.compare(0, p.size(), p) != 0) continue;
+      const std::string rest = f.key.substr(p.size());
+      names.insert(rest.substr(0, rest.find('.')));
+    }
+    for (const auto& n : names) valid += (valid.empty() ? "" : ", ") + n;
+    throw InputError(Where(file, k) + ": unknown key '" + key + "' (expected one of: " + valid + ")");
+  }
+}
+
+void Schema::ApplyDocument(const YAML::Node& root, const std::string& file) const {
+  if (!root.IsMap()) throw InputError(Where(file, root) + ": expected a YAML mapping of keys at the top level");
+  Walk(root, "", file);
+}
+
+void Schema::ApplyOverride(const std::string& assignment) const {
+  const auto eq = assignment.find('=');
+  if (eq == std::string::npos || eq == 0) {
+    throw InputError("--set " + assignment + ": expected key=value");
+  }
+  const std::string key = assignment.substr(0, eq);
+  const std::string value = assignment.substr(eq + 1);
+  const SchemaField* f = Find(key);
+  if (!f) {
+    throw InputError(
+        "--set " + key + ": unknown key" +
+        (IsSection(key) ? " (it is a section; set one of its keys)" : " (not a key of this file's schema)"));
+  }
+  YAML::Node node;
+  try {
+    node = YAML::Load(value);
+  } catch (const YAML::Exception& e) {
+    throw InputError("--set " + key + ": value is not valid YAML: " + e.msg);
+  }
+  f->apply(node, "--set");
+  NoteSource(key, "--set");
+}
+
+void Schema::NoteSource(const std::string& key, const std::string& where) const {
+  for (auto& [k, w] : sources_) {
+    if (k == key) {
+      w = where;
+      return;
+    }
+  }
+  sources_.emplace_back(key, where);
+}
+
+std::string Schema::SourceOf(const std::string& key) const {
+  for (const auto& [k, w] : sources_) {
+    if (k == key) return w;
+  }
+  return "";
+}
+
+}  // namespace dlmsim

@@ -1,0 +1,2 @@
+add_library(dlmsim_pilot STATIC pilot.cc)
+target_link_libraries(dlmsim_pilot PUBLIC dlmsim_core)

@@ -1,0 +1,81 @@
+#include "scenario/world.h"
+
+#include <cmath>
+#include <numbers>
+
+#include "core/error.h"
+
+namespace dlmsim::scenario {
+namespace {
+
+void YawQuat(double yaw_rad, mjtNum* q) {
+  q[0] = std::cos(0.5 * yaw_rad);
+  q[1] = 0.0;
+  q[2] = 0.0;
+  q[3] = std::sin(0.5 * yaw_rad);
+}
+
+constexpr double kDeg = std::numbers::pi / 180.0;
+
+}  // namespace
+
+WorldIndex ResolveWorld(const mjModel* m) {
+  WorldIndex w;
+  w.box_body = mj_name2id(m, mjOBJ_BODY, "box");
+  w.box_geom = mj_name2id(m, mjOBJ_GEOM, "box_geom");
+  if (w.box_body >= 0) {
+    const int j = mj_name2id(m, mjOBJ_JOINT, "box_root");
+    if (j >= 0) {
+      w.box_qpos = m->jnt_qposadr[j];
+      w.box_qvel = m->jnt_dofadr[j];
+    }
+  }
+  w.slot_body = mj_name2id(m, mjOBJ_BODY, "slot");
+  w.obstacle_body = mj_name2id(m, mjOBJ_BODY, "obstacle");
+  w.floor_geom = mj_name2id(m, mjOBJ_GEOM, "floor");
+  return w;
+}
+
+void SetUpWorld(const Scenario& s, plant::Plant* plant, WorldIndex* index) {
+  mjModel* m = plant->mutable_model();
+  mjData* d = plant->mutable_data();
+  *index = ResolveWorld(m);
+  const WorldIndex& w = *index;
+  const auto& ri = plant->index();
+  // Model edits first: mj_setConst recomputes derived constants and uses d as scratch.
+  if (w.box_body >= 0) {
+    if (w.box_qpos < 0 || w.box_geom < 0)
+      throw InputError("scene: body 'box' needs joint 'box_root' and geom 'box_geom'");
+    // Mass: scale the inertia with it (same shape, uniform density).
+    const double ratio = s.box.mass_kg / m->body_mass[w.box_body];
+    m->body_mass[w.box_body] = s.box.mass_kg;
+    for (int i = 0; i < 3; ++i) m->body_inertia[3 * w.box_body + i] *= ratio;
+    m->geom_friction[3 * w.box_geom] = s.box.friction;
+  }
+  auto place_static = [&](int body, const std::array<double, 3>& pose) {
+    if (body < 0) return;
+    m->body_pos[3 * body + 0] = pose[0];
+    m->body_pos[3 * body + 1] = pose[1];
+    YawQuat(pose[2] * kDeg, m->body_quat + 4 * body);
+  };
+  place_static(w.slot_body, s.slot_pose);
+  place_static(w.obstacle_body, s.obstacle_pose);
+  mj_setConst(m, d);
+  mj_resetData(m, d);
+  // Robot start pose: wheels on the floor, upright, heading yaw.
+  mjtNum* root = d->qpos + ri.root_qpos;
+  root[0] = s.robot_pose[0];
+  root[1] = s.robot_pose[1];
+  root[2] = m->body_pos[3 * ri.root_body + 2];  // the generated base height (wheel radius)
+  YawQuat(s.robot_pose[2] * kDeg, root + 3);
+  if (w.box_body >= 0) {
+    mjtNum* bq = d->qpos + w.box_qpos;
+    bq[0] = s.box.pose[0];
+    bq[1] = s.box.pose[1];
+    bq[2] = m->geom_size[3 * w.box_geom + 2];  // resting on the floor
+    YawQuat(s.box.pose[2] * kDeg, bq + 3);
+  }
+  plant->Forward();
+}
+
+}  // namespace dlmsim::scenario

@@ -1,0 +1,25 @@
+// World setup: puts a scenario's world into the plant's own mjModel/mjData copy (box mass,
+// friction and pose, slot and obstacle poses, the robot's start pose).
+#ifndef DLMSIM_SCENARIO_WORLD_H_
+#define DLMSIM_SCENARIO_WORLD_H_
+
+#include "plant/plant.h"
+#include "scenario/scenario.h"
+
+namespace dlmsim::scenario {
+
+// Ids of the world's objects in the compiled scene (-1 where a scene has none).
+struct WorldIndex {
+  int box_body = -1, box_geom = -1, box_qpos = -1, box_qvel = -1;
+  int slot_body = -1, obstacle_body = -1;
+  int floor_geom = -1;
+};
+
+WorldIndex ResolveWorld(const mjModel* m);
+
+// Applies the scenario and calls mj_forward. Throws InputError for settings the scene lacks.
+void SetUpWorld(const Scenario& s, plant::Plant* plant, WorldIndex* index);
+
+}  // namespace dlmsim::scenario
+
+#endif  // DLMSIM_SCENARIO_WORLD_H_

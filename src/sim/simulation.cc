@@ -1,0 +1,248 @@
+#include "sim/simulation.h"
+
+#include <cmath>
+#include <cstdio>
+
+#include "core/error.h"
+
+#ifndef DLMSIM_MODEL_DIR
+#define DLMSIM_MODEL_DIR "models"
+#endif
+#ifndef DLMSIM_URDF_PATH
+#define DLMSIM_URDF_PATH "models/satyrr.urdf"
+#endif
+
+namespace dlmsim::sim {
+namespace {
+
+std::unique_ptr<pilot::Pilot> MakePilot(const scenario::Scenario& s) {
+  if (s.pilot == "neutral") return std::make_unique<pilot::NeutralPilot>();
+  throw InputError((s.file.empty() ? std::string("scenario") : s.file) + ": pilot: unknown pilot '" + s.pilot +
+                   "' (expected one of: neutral)");
+}
+
+hmi::LinkSettings ToLinkSettings(const scenario::LinkConfig& c) {
+  hmi::LinkSettings l;
+  l.delay_ms = c.delay_ms;
+  l.jitter_ms = c.jitter_ms;
+  l.loss = c.loss;
+  if (c.outage_start_s >= 0.0 && c.outage_duration_s > 0.0) {
+    l.outage_start_s = c.outage_start_s;
+    l.outage_end_s = c.outage_start_s + c.outage_duration_s;
+  }
+  return l;
+}
+
+plant::ModelPtr LoadScene(const scenario::Scenario& s, const Paths& p) {
+  return plant::LoadModel(p.model_dir + "/scene_" + s.scene + ".xml");
+}
+
+}  // namespace
+
+Paths DefaultPaths() { return Paths{DLMSIM_MODEL_DIR, DLMSIM_URDF_PATH}; }
+
+const std::vector<std::string>& Log::Columns() {
+  static const std::vector<std::string> kColumns = {"t",
+                                                    "robot_x_m",
+                                                    "robot_y_m",
+                                                    "robot_yaw_rad",
+                                                    "robot_pitch_rad",
+                                                    "odom_x_m",
+                                                    "x_des_m",
+                                                    "dx_m_s",
+                                                    "dx_des_m_s",
+                                                    "yaw_rad",
+                                                    "yaw_des_rad",
+                                                    "theta_des_rad",
+                                                    "xi_r",
+                                                    "xi_h",
+                                                    "u_s",
+                                                    "u_y",
+                                                    "u_a",
+                                                    "theta_h_rad",
+                                                    "dtheta_h_rad_s",
+                                                    "phi_h_rad",
+                                                    "mz_h_nm",
+                                                    "haptic_force_n",
+                                                    "haptic_moment_nm",
+                                                    "wheel_torque_l_nm",
+                                                    "wheel_torque_r_nm",
+                                                    "box_x_m",
+                                                    "box_y_m",
+                                                    "box_yaw_rad",
+                                                    "fallen"};
+  return kColumns;
+}
+
+void Log::Reserve(std::size_t rows) { data_.reserve(rows * Columns().size()); }
+
+double* Log::NewRow() {
+  const std::size_t n = Columns().size();
+  data_.resize(data_.size() + n, 0.0);
+  return data_.data() + rows_++ * n;
+}
+
+std::string Log::ToCsv() const {
+  const std::size_t n = Columns().size();
+  std::string out;
+  out.reserve(rows_ * n * 12 + 512);
+  for (std::size_t c = 0; c < n; ++c) out += (c ? "," : "") + Columns()[c];
+  out += "\n";
+  char buf[32];
+  for (std::size_t r = 0; r < rows_; ++r) {
+    for (std::size_t c = 0; c < n; ++c) {
+      std::snprintf(buf, sizeof(buf), "%.9g", data_[r * n + c]);
+      if (c) out += ",";
+      out += buf;
+    }
+    out += "\n";
+  }
+  return out;
+}
+
+Simulation::Simulation(const scenario::Scenario& s, const Paths& paths)
+    : scenario_(s),
+      robot_model_(control::RobotModel::FromUrdfFile(paths.urdf)),
+      plant_(std::make_unique<plant::Plant>(LoadScene(s, paths), paths.model_dir + "/scene_" + s.scene + ".xml")),
+      hmi_(paths.model_dir + "/hmi.xml", hmi::HmiLimits{}),
+      link_(ToLinkSettings(s.link), s.seed, plant_->model()->opt.timestep),
+      pilot_(MakePilot(s)),
+      grader_(scenario::MakeGrader(s)) {
+  dt_s_ = plant_->model()->opt.timestep;
+  if (std::abs(dt_s_ - 0.001) > 1e-12) throw InputError("scene: physics step must be 1 ms");
+  log_every_ = static_cast<int>(std::lround(1.0 / (200.0 * dt_s_)));
+  scenario::SetUpWorld(s, plant_.get(), &world_);
+
+  control::ControllerConfig cc = control::DefaultControllerConfig(robot_model_);
+  cc.dt_s = dt_s_;
+  cc.loco.omega_h = std::sqrt(control::kGravity / hmi_.body().com_height_m);
+  cc.feedback.gamma_h_n = hmi_.body().mass_kg * control::kGravity;
+  cc.feedback.force_gain = s.feedback.force_gain;
+  cc.feedback.contact_term = s.feedback.force_contact_term;
+  controller_ = std::make_unique<control::RobotController>(robot_model_, cc);
+
+  plant_->ReadSensors(&sensors_);
+  controller_->Reset(sensors_);
+  const std::size_t rows = static_cast<std::size_t>(s.duration_s * 200.0) + 2;
+  log_.Reserve(rows);
+}
+
+void Simulation::Step() {
+  const double t = plant_->time_s();
+  // Operator side: what the HMI measures, what the pilot intends, how the body moves.
+  hmi_.Measure(&operator_sample_);
+  const HapticFeedback& felt = link_.downlink().Receive(t);
+  pilot::Observation obs;
+  obs.time_s = t;
+  obs.self = operator_sample_;
+  obs.haptic_force_n = hmi_.applied_force_n();
+  obs.haptic_moment_nm = hmi_.applied_moment_nm();
+  pilot_->Act(obs, &intent_);
+  operator_sample_.arm_q_rad = intent_.arm_q_rad;
+  operator_sample_.u_s = intent_.u_s;
+  operator_sample_.u_y = intent_.u_y;
+  operator_sample_.u_a = intent_.u_a;
+  const auto& body = hmi_.body();
+  const pilot::OperatorEfforts efforts = pilot::Balance(
+      balance_, body.mass_kg, body.com_height_m, body.pitch_inertia_ankle, body.yaw_inertia, operator_sample_, intent_);
+  hmi_.Step(efforts.ankle_torque_nm, efforts.yaw_moment_nm, felt);
+
+  // The link samples both directions at 200 Hz.
+  if (link_.IsSampleTick(step_)) {
+    operator_sample_.seq = ++uplink_seq_;
+    link_.uplink().Send(operator_sample_, t);
+    feedback_out_.seq = ++downlink_seq_;
+    link_.downlink().Send(feedback_out_, t);
+  }
+
+  // Robot side: the controller sees its sensors and the held operator sample only.
+  const HmiSample& held = link_.uplink().Receive(t);
+  controller_->Update(sensors_, held, &command_, &feedback_out_);
+
+  // Scripted disturbance on the torso (world frame, at its CoM).
+  mjData* d = plant_->mutable_data();
+  const int torso = plant_->index().torso_body;
+  const auto& push = scenario_.push;
+  const bool pushing = push.t_s >= 0.0 && t >= push.t_s && t < push.t_s + push.duration_s;
+  for (int i = 0; i < 3; ++i) d->xfrc_applied[6 * torso + i] = pushing ? push.force_n[i] : 0.0;
+
+  plant_->Step(command_);
+  plant_->ReadSensors(&sensors_);
+  ++step_;
+
+  scenario::StepView v{plant_->model(),          d,
+                       &plant_->index(),         &world_,
+                       &controller_->status(),   hmi_.applied_force_n(),
+                       hmi_.applied_moment_nm(), scenario::RobotTruePose(d, plant_->index())};
+  grader_->Observe(v);
+  common_.Observe(v, dt_s_);
+  if (step_ % log_every_ == 0) Record();
+}
+
+void Simulation::Record() {
+  const mjData* d = plant_->data();
+  const auto& c = controller_->status();
+  const scenario::TruePose p = scenario::RobotTruePose(d, plant_->index());
+  double* row = log_.NewRow();
+  int k = 0;
+  row[k++] = d->time;
+  row[k++] = p.x_m;
+  row[k++] = p.y_m;
+  row[k++] = p.yaw_rad;
+  row[k++] = p.pitch_rad;
+  row[k++] = c.base.x_m;
+  row[k++] = c.x_des_m;
+  row[k++] = c.base.dx_m_s;
+  row[k++] = c.dx_des_m_s;
+  row[k++] = c.base.yaw_rad;
+  row[k++] = c.yaw_des_rad;
+  row[k++] = c.theta_des_rad;
+  row[k++] = c.xi_r;
+  row[k++] = c.xi_h;
+  row[k++] = static_cast<double>(c.u_s);
+  row[k++] = static_cast<double>(c.u_y);
+  row[k++] = static_cast<double>(c.u_a);
+  row[k++] = operator_sample_.theta_h_rad;
+  row[k++] = operator_sample_.dtheta_h_rad_s;
+  row[k++] = operator_sample_.phi_h_rad;
+  row[k++] = operator_sample_.mz_h_nm;
+  row[k++] = hmi_.applied_force_n();
+  row[k++] = hmi_.applied_moment_nm();
+  row[k++] = plant_->applied().wheel_torque_nm[0];
+  row[k++] = plant_->applied().wheel_torque_nm[1];
+  if (world_.box_qpos >= 0) {
+    const mjtNum* bq = d->qpos + world_.box_qpos;
+    row[k++] = bq[0];
+    row[k++] = bq[1];
+    row[k++] = 2.0 * std::atan2(bq[6], bq[3]);
+  } else {
+    for (int i = 0; i < 3; ++i) row[k++] = 0.0;
+  }
+  row[k++] = c.fallen ? 1.0 : 0.0;
+}
+
+RunResult Simulation::Run() {
+  RunResult r;
+  const long steps = std::lround(scenario_.duration_s / dt_s_);
+  const mjData* d = plant_->data();
+  for (long i = 0; i < steps; ++i) {
+    Step();
+    // Divergence: MuJoCo's own bad-state warnings or a non-finite state end the run.
+    if (d->warning[mjWARN_BADQACC].number > 0 || d->warning[mjWARN_BADQVEL].number > 0 ||
+        d->warning[mjWARN_BADQPOS].number > 0 || !std::isfinite(d->qvel[0])) {
+      char buf[160];
+      std::snprintf(buf, sizeof(buf), "simulation diverged at t = %.3f s (MuJoCo reported a bad state)", d->time);
+      r.error = true;
+      r.error_reason = buf;
+      break;
+    }
+  }
+  r.sim_time_s = d->time;
+  grader_->Finish(&r.report);
+  common_.Finish(*controller_, &r.report);
+  r.verdict = scenario::Decide(scenario_, r.report);
+  for (int i = 0; i < controller_->switch_count(); ++i) r.switches.push_back(controller_->switch_event(i));
+  return r;
+}
+
+}  // namespace dlmsim::sim

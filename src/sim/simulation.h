@@ -1,0 +1,100 @@
+// One closed-loop run (DESIGN.md §1): pilot → HMI pendulum → link → controller → plant →
+// feedback → link → HMI, with the grader watching world truth. A run is a pure function
+// of (scenario, pilot, seed): nothing here reads the clock or a global.
+#ifndef DLMSIM_SIM_SIMULATION_H_
+#define DLMSIM_SIM_SIMULATION_H_
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "control/robot_controller.h"
+#include "control/robot_model.h"
+#include "hmi/link.h"
+#include "hmi/operator_pendulum.h"
+#include "pilot/pilot.h"
+#include "plant/plant.h"
+#include "scenario/grader.h"
+#include "scenario/scenario.h"
+#include "scenario/world.h"
+
+namespace dlmsim::sim {
+
+struct Paths {
+  std::string model_dir;  // compiled scenes (scene_*.xml, satyrr.xml, hmi.xml)
+  std::string urdf;       // the controller's robot description
+};
+
+// Default paths baked in at build time (the build tree's models/, the source URDF).
+Paths DefaultPaths();
+
+// The 200 Hz time series written to log.csv.
+class Log {
+ public:
+  static const std::vector<std::string>& Columns();
+  void Reserve(std::size_t rows);
+  double* NewRow();  // pointer to Columns().size() doubles; no allocation within Reserve
+  std::size_t rows() const { return rows_; }
+  std::string ToCsv() const;
+
+ private:
+  std::vector<double> data_;
+  std::size_t rows_ = 0;
+};
+
+struct RunResult {
+  scenario::GradeReport report;
+  scenario::Verdict verdict;
+  double sim_time_s = 0.0;
+  bool error = false;  // the run could not continue (divergence etc.)
+  std::string error_reason;
+  std::vector<control::SwitchEvent> switches;
+};
+
+class Simulation {
+ public:
+  Simulation(const scenario::Scenario& s, const Paths& paths);
+
+  // Runs to the scenario's duration. Fills the log as it goes.
+  RunResult Run();
+  // One 1 ms step of the whole loop (exposed for benchmarks and tests).
+  void Step();
+
+  const Log& log() const { return log_; }
+  const plant::Plant& plant() const { return *plant_; }
+  plant::Plant& mutable_plant() { return *plant_; }
+  const control::RobotController& controller() const { return *controller_; }
+  const control::RobotModel& robot_model() const { return robot_model_; }
+  const hmi::OperatorPendulum& hmi() const { return hmi_; }
+  double time_s() const { return plant_->time_s(); }
+
+ private:
+  void Record();
+
+  scenario::Scenario scenario_;
+  control::RobotModel robot_model_;
+  std::unique_ptr<plant::Plant> plant_;
+  scenario::WorldIndex world_;
+  std::unique_ptr<control::RobotController> controller_;
+  hmi::OperatorPendulum hmi_;
+  hmi::Link link_;
+  std::unique_ptr<pilot::Pilot> pilot_;
+  pilot::BalanceParams balance_;
+  std::unique_ptr<scenario::Grader> grader_;
+  scenario::CommonMetrics common_;
+  Log log_;
+
+  long step_ = 0;
+  double dt_s_ = 0.001;
+  RobotSensors sensors_;
+  Command command_;
+  HmiSample operator_sample_;    // what the HMI measured this step (operator side)
+  HapticFeedback feedback_out_;  // what the robot side computed this step
+  pilot::Intent intent_;
+  std::uint32_t uplink_seq_ = 0, downlink_seq_ = 0;
+  int log_every_ = 5;
+};
+
+}  // namespace dlmsim::sim
+
+#endif  // DLMSIM_SIM_SIMULATION_H_

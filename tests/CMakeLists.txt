@@ -1,0 +1,53 @@
+include(GoogleTest)
+
+set(TEST_DEFS
+  DLMSIM_MODEL_DIR="${DLMSIM_MODEL_DIR}"
+  DLMSIM_URDF_PATH="${DLMSIM_URDF}"
+  DLMSIM_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+  DLMSIM_BINARY="$<TARGET_FILE:dlmsim>")
+
+# dlmsim_test(NAME SOURCES... LIBS libs... [LABELS labels...] [TIMEOUT s])
+function(dlmsim_test name)
+  cmake_parse_arguments(T "" "TIMEOUT" "SOURCES;LIBS;LABELS" ${ARGN})
+  add_executable(${name} ${T_SOURCES})
+  target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest GTest::gtest_main)
+  target_compile_definitions(${name} PRIVATE ${TEST_DEFS})
+  target_include_directories(${name} PRIVATE ${CMAKE_SOURCE_DIR}/tests)
+  add_dependencies(${name} dlmsim_models dlmsim)
+  if(NOT T_TIMEOUT)
+    set(T_TIMEOUT 300)
+  endif()
+  if(NOT T_LABELS)
+    set(T_LABELS unit)
+  endif()
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "${T_LABELS}" TIMEOUT ${T_TIMEOUT})
+endfunction()
+
+dlmsim_test(lqr_test SOURCES control/lqr_test.cc LIBS dlmsim_control)
+dlmsim_test(robot_model_test SOURCES control/robot_model_test.cc LIBS dlmsim_control)
+dlmsim_test(linearization_test SOURCES control/linearization_test.cc LIBS dlmsim_control dlmsim_plant)
+dlmsim_test(urdf_mjcf_test SOURCES plant/urdf_mjcf_test.cc LIBS dlmsim_control dlmsim_plant)
+dlmsim_test(plant_test SOURCES plant/plant_test.cc LIBS dlmsim_plant)
+dlmsim_test(schema_test SOURCES core/schema_test.cc LIBS dlmsim_core)
+dlmsim_test(scenario_test SOURCES scenario/scenario_test.cc LIBS dlmsim_scenario)
+dlmsim_test(link_test SOURCES hmi/link_test.cc LIBS dlmsim_hmi)
+dlmsim_test(balance_test SOURCES sim/balance_test.cc LIBS dlmsim_sim LABELS scenario)
+dlmsim_test(cli_test SOURCES app/cli_test.cc LIBS dlmsim_core LABELS scenario)
+
+# The models must pass MuJoCo's own checker and urdfdom's.
+foreach(f satyrr scene_box scene_carry hmi)
+  add_test(NAME mujoco_testxml_${f} COMMAND mujoco-testxml ${DLMSIM_MODEL_DIR}/${f}.xml
+    WORKING_DIRECTORY ${DLMSIM_MODEL_DIR})
+  set_tests_properties(mujoco_testxml_${f} PROPERTIES LABELS unit FAIL_REGULAR_EXPRESSION "[Ee]rror")
+endforeach()
+add_test(NAME check_urdf COMMAND check_urdf ${DLMSIM_URDF})
+set_tests_properties(check_urdf PROPERTIES LABELS unit PASS_REGULAR_EXPRESSION "Successfully Parsed XML")
+
+# Rooms that keep their own test list (tests/<room>/CMakeLists.txt).
+foreach(room render batch)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${room}/CMakeLists.txt)
+    add_subdirectory(${room})
+  endif()
+endforeach()
+
+add_subdirectory(bench)

@@ -1,0 +1,363 @@
+// Tests of dlmsim::scenario::LoadScenario: the shipped scenario loads with its values,
+// `--set` overrides reach the keys, and every class of bad input is an InputError that names
+// the file, the line and the key.
+#include "scenario/scenario.h"
+
+#include <stdlib.h>
+
+#include <array>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include "core/error.h"
+#include "core/schema.h"
+
+namespace dlmsim::scenario {
+namespace {
+
+using ::testing::HasSubstr;
+using ::testing::StartsWith;
+
+const std::string kShipped = std::string(DLMSIM_SOURCE_DIR) + "/scenarios/station_keeping.yaml";
+
+std::string InputErrorOf(const std::function<void()>& fn) {
+  try {
+    fn();
+  } catch (const InputError& e) {
+    return e.what();
+  } catch (const std::exception& e) {
+    ADD_FAILURE() << "expected InputError, got another exception: " << e.what();
+    return "";
+  }
+  ADD_FAILURE() << "expected InputError, nothing was thrown";
+  return "";
+}
+
+// A valid scenario whose third line is the one the tests below replace. Lines:
+//   1 name, 2 duration_s, 3 <probe>, 4 world:, 5 scene, 6 box:, 7 mass_kg, 8 link:, 9 loss
+constexpr char kHeader[] = "name: probe\nduration_s: 30\n";
+constexpr char kTail[] =
+    "world:\n"
+    "  scene: box\n"
+    "  box:\n"
+    "    mass_kg: 10.5\n"
+    "link:\n"
+    "  loss: 0.0\n";
+
+class ScenarioTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    std::string templ = ::testing::TempDir() + "scenario_test_XXXXXX";
+    ASSERT_NE(mkdtemp(templ.data()), nullptr) << "mkdtemp failed for " << templ;
+    dir_ = templ;
+  }
+  void TearDown() override {
+    std::error_code ec;
+    std::filesystem::remove_all(dir_, ec);
+  }
+  std::string WriteFile(const std::string& name, const std::string& content) {
+    const std::string path = dir_ + "/" + name;
+    std::ofstream out(path, std::ios::binary);
+    out << content;
+    out.close();
+    EXPECT_TRUE(out.good()) << "could not write " << path;
+    return path;
+  }
+  // The message of loading a file whose content is `content` (which must fail).
+  std::string LoadError(const std::string& content, const std::vector<std::string>& overrides = {}) {
+    const std::string path = WriteFile("bad.yaml", content);
+    return InputErrorOf([&] { LoadScenario(path, overrides); });
+  }
+  std::string At(int line, const std::string& key) const {
+    return dir_ + "/bad.yaml:" + std::to_string(line) + ": " + key + ": ";
+  }
+  std::string dir_;
+};
+
+// --- the shipped scenario ----------------------------------------------------------------
+
+TEST_F(ScenarioTest, ShippedStationKeepingLoadsWithItsValues) {
+  const Scenario s = LoadScenario(kShipped, {});
+  EXPECT_EQ(s.file, kShipped);
+  EXPECT_EQ(s.name, "station_keeping");
+  EXPECT_FALSE(s.description.empty());
+  EXPECT_EQ(s.task, "station_keeping");
+  EXPECT_DOUBLE_EQ(s.duration_s, 30.0);
+  EXPECT_EQ(s.seed, 1u);
+  EXPECT_EQ(s.pilot, "neutral");
+  EXPECT_EQ(s.scene, "box");
+  EXPECT_EQ(s.robot_pose, (std::array<double, 3>{0.0, 0.0, 0.0}));
+  EXPECT_DOUBLE_EQ(s.box.mass_kg, 10.5);
+  EXPECT_DOUBLE_EQ(s.box.friction, 0.35);
+  EXPECT_EQ(s.box.pose, (std::array<double, 3>{3.0, -2.0, 0.0}));
+  EXPECT_EQ(s.slot_pose, (std::array<double, 3>{4.5, 2.0, 25.0}));
+  EXPECT_DOUBLE_EQ(s.feedback.force_gain, 0.0);
+  EXPECT_DOUBLE_EQ(s.push.t_s, 10.0);
+  EXPECT_DOUBLE_EQ(s.push.duration_s, 0.2);
+  EXPECT_EQ(s.push.force_n, (std::array<double, 3>{20.0, 0.0, 0.0}));
+  EXPECT_DOUBLE_EQ(s.grading.upright_pitch_rad, 0.3);
+  EXPECT_DOUBLE_EQ(s.grading.drift_m, 0.02);
+  EXPECT_DOUBLE_EQ(s.grading.recover_by_s, 20.0);
+  EXPECT_DOUBLE_EQ(s.grading.recover_tol_m, 0.05);
+  EXPECT_EQ(ScenarioName(s), "station_keeping");
+}
+
+TEST_F(ScenarioTest, ShippedScenarioKeepsDefaultsForKeysItOmits) {
+  const Scenario s = LoadScenario(kShipped, {});
+  const Scenario d;
+  EXPECT_DOUBLE_EQ(s.feedback.moment_gain, d.feedback.moment_gain);
+  EXPECT_EQ(s.feedback.moment_mode, d.feedback.moment_mode);
+  EXPECT_DOUBLE_EQ(s.link.delay_ms, d.link.delay_ms);
+  EXPECT_DOUBLE_EQ(s.link.loss, d.link.loss);
+  EXPECT_EQ(s.obstacle_pose, d.obstacle_pose);
+  EXPECT_TRUE(s.expect.verdict.empty());
+}
+
+TEST_F(ScenarioTest, EmptyPathGivesTheBuiltInDefault) {
+  const Scenario s = LoadScenario("", {});
+  const Scenario d;
+  EXPECT_TRUE(s.file.empty());
+  EXPECT_DOUBLE_EQ(s.duration_s, d.duration_s);
+  EXPECT_DOUBLE_EQ(s.box.mass_kg, d.box.mass_kg);
+  EXPECT_EQ(s.slot_pose, d.slot_pose);
+  EXPECT_EQ(ScenarioName(s), "default");
+}
+
+TEST_F(ScenarioTest, NameFallsBackToTheFileStem) {
+  const std::string path = WriteFile("my_case.yaml", "duration_s: 5\n");
+  EXPECT_EQ(ScenarioName(LoadScenario(path, {})), "my_case");
+  const std::string named = WriteFile("other.yaml", "name: chosen\n");
+  EXPECT_EQ(ScenarioName(LoadScenario(named, {})), "chosen");
+}
+
+// --- overrides ---------------------------------------------------------------------------
+
+TEST_F(ScenarioTest, OverridesChangeValues) {
+  const Scenario s = LoadScenario(
+      kShipped, {"world.box.mass_kg=7.5", "world.slot.pose=[2.1,0.7,25]", "seed=42", "link.delay_ms=120",
+                 "feedback.moment_mode=full", "feedback.force_contact_term=true", "expect.failing=[drift]"});
+  EXPECT_DOUBLE_EQ(s.box.mass_kg, 7.5);
+  EXPECT_EQ(s.slot_pose, (std::array<double, 3>{2.1, 0.7, 25.0}));
+  EXPECT_EQ(s.seed, 42u);
+  EXPECT_DOUBLE_EQ(s.link.delay_ms, 120.0);
+  EXPECT_EQ(s.feedback.moment_mode, "full");
+  EXPECT_TRUE(s.feedback.force_contact_term);
+  EXPECT_EQ(s.expect.failing, (std::vector<std::string>{"drift"}));
+  // Keys not overridden keep the file's values.
+  EXPECT_DOUBLE_EQ(s.box.friction, 0.35);
+  EXPECT_EQ(s.box.pose, (std::array<double, 3>{3.0, -2.0, 0.0}));
+}
+
+TEST_F(ScenarioTest, LaterOverrideWins) {
+  const Scenario s = LoadScenario(kShipped, {"seed=5", "seed=6"});
+  EXPECT_EQ(s.seed, 6u);
+}
+
+TEST_F(ScenarioTest, OverridesApplyToTheBuiltInDefault) {
+  const Scenario s = LoadScenario("", {"duration_s=12.5", "world.scene=carry"});
+  EXPECT_DOUBLE_EQ(s.duration_s, 12.5);
+  EXPECT_EQ(s.scene, "carry");
+}
+
+TEST_F(ScenarioTest, OverrideOfAMissingKeyThrowsNamingIt) {
+  const std::string m = InputErrorOf([] { LoadScenario(kShipped, {"world.box.mass=7.5"}); });
+  EXPECT_THAT(m, HasSubstr("world.box.mass"));
+  EXPECT_THAT(m, HasSubstr("unknown key"));
+  EXPECT_THAT(InputErrorOf([] { LoadScenario(kShipped, {"nosuch.key=1"}); }), HasSubstr("nosuch.key: unknown key"));
+}
+
+TEST_F(ScenarioTest, OverrideOfASectionThrows) {
+  EXPECT_THAT(InputErrorOf([] { LoadScenario(kShipped, {"world.box={mass_kg: 2}"}); }), HasSubstr("section"));
+}
+
+TEST_F(ScenarioTest, OverrideValuesAreChecked) {
+  EXPECT_THAT(InputErrorOf([] { LoadScenario(kShipped, {"link.loss=1.5"}); }), HasSubstr("link.loss: expected"));
+  EXPECT_THAT(InputErrorOf([] { LoadScenario(kShipped, {"world.box.mass_kg=.nan"}); }),
+              HasSubstr("world.box.mass_kg: expected a finite number"));
+  EXPECT_THAT(InputErrorOf([] { LoadScenario(kShipped, {"world.slot.pose=[1,2]"}); }),
+              HasSubstr("world.slot.pose: expected a list of 3 numbers"));
+  EXPECT_THAT(InputErrorOf([] { LoadScenario(kShipped, {"task=fly"}); }), HasSubstr("task: expected one of"));
+  EXPECT_THAT(InputErrorOf([] { LoadScenario(kShipped, {"seed=-1"}); }), HasSubstr("seed"));
+  EXPECT_THAT(InputErrorOf([] { LoadScenario(kShipped, {"seed"}); }), HasSubstr("expected key=value"));
+}
+
+// Every key the schema declares is reachable by `--set`, and each rejects a mapping value
+// with an error that names that key.
+TEST_F(ScenarioTest, EveryKeyIsReachableByOverride) {
+  Scenario s;
+  const Schema schema = ScenarioSchema(&s);
+  ASSERT_GE(schema.fields().size(), 30u);
+  for (const auto& f : schema.fields()) {
+    EXPECT_NE(schema.Find(f.key), nullptr) << f.key;
+    const std::string m = InputErrorOf([&] { schema.ApplyOverride(f.key + "={bad: 1}"); });
+    EXPECT_THAT(m, HasSubstr(f.key + ": expected")) << f.key;
+    EXPECT_THAT(m, HasSubstr("got a mapping")) << f.key;
+  }
+}
+
+// --- bad files: file, line and key -------------------------------------------------------
+
+TEST_F(ScenarioTest, UnknownKeyNamesFileLineAndKey) {
+  const std::string m = LoadError(std::string(kHeader) + "sed: 3\n" + kTail);
+  EXPECT_THAT(m, StartsWith(dir_ + "/bad.yaml:3: unknown key 'sed'"));
+  EXPECT_THAT(m, HasSubstr("seed"));  // the valid keys are listed
+}
+
+TEST_F(ScenarioTest, UnknownNestedKeyNamesTheDottedKey) {
+  const std::string m = LoadError(std::string(kHeader) + "seed: 3\n" +
+                                  "world:\n"
+                                  "  scene: box\n"
+                                  "  box:\n"
+                                  "    mass: 10.5\n");
+  EXPECT_THAT(m, StartsWith(dir_ + "/bad.yaml:7: unknown key 'world.box.mass'"));
+  EXPECT_THAT(m, HasSubstr("mass_kg"));
+}
+
+TEST_F(ScenarioTest, WrongTypeNamesFileLineAndKey) {
+  const std::string m = LoadError(std::string(kHeader) + "seed: 3\n" +
+                                  "world:\n"
+                                  "  scene: box\n"
+                                  "  box:\n"
+                                  "    mass_kg: heavy\n");
+  EXPECT_THAT(m, StartsWith(At(7, "world.box.mass_kg")));
+  EXPECT_THAT(m, HasSubstr("expected a number"));
+  EXPECT_THAT(m, HasSubstr("'heavy'"));
+}
+
+TEST_F(ScenarioTest, StringForNumberAtTopLevel) {
+  EXPECT_THAT(LoadError("name: probe\nduration_s: thirty\n"), StartsWith(At(2, "duration_s")));
+}
+
+TEST_F(ScenarioTest, NaNNamesFileLineAndKey) {
+  const std::string m = LoadError(std::string(kHeader) + "seed: 3\nlink:\n  delay_ms: .nan\n");
+  EXPECT_THAT(m, StartsWith(At(5, "link.delay_ms")));
+  EXPECT_THAT(m, HasSubstr("finite"));
+}
+
+TEST_F(ScenarioTest, InfinityNamesFileLineAndKey) {
+  EXPECT_THAT(LoadError("name: probe\nduration_s: .inf\n"), StartsWith(At(2, "duration_s")));
+  EXPECT_THAT(LoadError(std::string(kHeader) + "world:\n  slot:\n    pose: [0, -.inf, 0]\n"),
+              StartsWith(At(5, "world.slot.pose[1]")));
+}
+
+TEST_F(ScenarioTest, NegativeDurationIsOutOfRange) {
+  const std::string m = LoadError("name: probe\nduration_s: -1\n");
+  EXPECT_THAT(m, StartsWith(At(2, "duration_s")));
+  EXPECT_THAT(m, HasSubstr("'-1'"));
+}
+
+TEST_F(ScenarioTest, LossAboveOneIsOutOfRange) {
+  const std::string m = LoadError(std::string(kHeader) + "seed: 3\n" +
+                                  "link:\n"
+                                  "  delay_ms: 10\n"
+                                  "  loss: 1.5\n");
+  EXPECT_THAT(m, StartsWith(At(6, "link.loss")));
+  EXPECT_THAT(m, HasSubstr("[0, 1]"));
+}
+
+TEST_F(ScenarioTest, BadEnumNamesTheOptions) {
+  const std::string m = LoadError("name: probe\ntask: fly\n");
+  EXPECT_THAT(m, StartsWith(At(2, "task")));
+  EXPECT_THAT(m, HasSubstr("station_keeping"));
+  EXPECT_THAT(m, HasSubstr("'fly'"));
+  EXPECT_THAT(LoadError(std::string(kHeader) + "world:\n  scene: moon\n"), StartsWith(At(4, "world.scene")));
+}
+
+TEST_F(ScenarioTest, Vec3OfWrongLengthIsRejected) {
+  EXPECT_THAT(LoadError(std::string(kHeader) + "world:\n  robot:\n    pose: [0, 0]\n"),
+              StartsWith(At(5, "world.robot.pose")));
+}
+
+TEST_F(ScenarioTest, SectionGivenAScalarIsRejected) {
+  EXPECT_THAT(LoadError(std::string(kHeader) + "link: fast\n"),
+              StartsWith(dir_ + "/bad.yaml:3: link: expected a mapping of keys"));
+}
+
+TEST_F(ScenarioTest, DuplicateKeyIsRejected) {
+  EXPECT_THAT(LoadError(std::string(kHeader) + "duration_s: 20\n"),
+              StartsWith(dir_ + "/bad.yaml:3: duration_s: duplicate key"));
+}
+
+TEST_F(ScenarioTest, MissingFileNamesThePath) {
+  const std::string path = dir_ + "/nope.yaml";
+  EXPECT_THAT(InputErrorOf([&] { LoadScenario(path, {}); }), StartsWith(path + ": cannot open scenario file"));
+}
+
+TEST_F(ScenarioTest, YamlSyntaxErrorNamesTheLine) {
+  const std::string m = LoadError(std::string(kHeader) + "seed: 3\nworld: scene: box\nlink:\n  loss: 0\n");
+  EXPECT_THAT(m, StartsWith(dir_ + "/bad.yaml:4: YAML syntax error"));
+}
+
+TEST_F(ScenarioTest, EmptyAndNonMappingFilesAreRejected) {
+  EXPECT_THAT(LoadError(""), HasSubstr("empty scenario file"));
+  EXPECT_THAT(LoadError("- name: a\n"), StartsWith(dir_ + "/bad.yaml:1: expected a YAML mapping"));
+}
+
+TEST_F(ScenarioTest, TextRulesApplyToScenarioFiles) {
+  EXPECT_THAT(LoadError("world:\n\tscene: box\n"), StartsWith(dir_ + "/bad.yaml:2: tab in indentation"));
+  EXPECT_THAT(LoadError("name: probe\ndescription: \xFF\xFE\n"), StartsWith(dir_ + "/bad.yaml:2: not valid UTF-8"));
+}
+
+TEST_F(ScenarioTest, PushBeyondDurationIsRejected) {
+  const std::string m = LoadError(
+      "name: probe\n"
+      "duration_s: 5\n"
+      "disturbance:\n"
+      "  push:\n"
+      "    t_s: 6\n");
+  EXPECT_THAT(m, StartsWith(dir_ + "/bad.yaml"));
+  EXPECT_THAT(m, HasSubstr("disturbance.push.t_s"));
+  EXPECT_THAT(m, HasSubstr("duration_s"));
+}
+
+// The push check sees the values after the overrides: shortening the shipped scenario below
+// its push time (t = 10 s) is an error, moving the push inside the run is not.
+TEST_F(ScenarioTest, PushCheckUsesOverriddenValues) {
+  const std::string m = InputErrorOf([] { LoadScenario(kShipped, {"duration_s=2"}); });
+  EXPECT_THAT(m, HasSubstr("disturbance.push.t_s"));
+  EXPECT_THAT(m, HasSubstr(kShipped));
+  const Scenario s = LoadScenario(kShipped, {"duration_s=2", "disturbance.push.t_s=1"});
+  EXPECT_DOUBLE_EQ(s.push.t_s, 1.0);
+  const Scenario no_push = LoadScenario(kShipped, {"duration_s=2", "disturbance.push.t_s=-1"});
+  EXPECT_DOUBLE_EQ(no_push.push.t_s, -1.0);
+  EXPECT_THAT(InputErrorOf([] {
+                LoadScenario("", {"duration_s=5", "disturbance.push.t_s=6"});
+              }),
+              HasSubstr("disturbance.push.t_s"));
+}
+
+TEST_F(ScenarioTest, PushAtExactlyTheEndIsAccepted) {
+  const std::string path = WriteFile("edge.yaml", "duration_s: 5\ndisturbance:\n  push:\n    t_s: 5\n");
+  EXPECT_DOUBLE_EQ(LoadScenario(path, {}).push.t_s, 5.0);
+}
+
+// DESIGN: every bad-input error names the line, also for checks that span two keys.
+TEST_F(ScenarioTest, PushBeyondDurationNamesTheLine) {
+  const std::string m = LoadError("name: probe\nduration_s: 5\ndisturbance:\n  push:\n    t_s: 6\n");
+  EXPECT_THAT(m, StartsWith(At(5, "disturbance.push.t_s")));
+}
+
+TEST_F(ScenarioTest, ANameThatWouldLeaveResultsIsRejected) {
+  const std::string m = LoadError("name: ../../tmp/x\n");
+  EXPECT_THAT(m, HasSubstr("name"));
+  EXPECT_THAT(m, HasSubstr(":1:"));
+}
+
+TEST_F(ScenarioTest, ASecondYamlDocumentIsRejected) {
+  const std::string m = LoadError("name: x\n---\nbogus: 1\n");
+  EXPECT_THAT(m, HasSubstr("second YAML document"));
+}
+
+TEST_F(ScenarioTest, DottedKeysAreRejected) {
+  const std::string m = LoadError("world.box.mass_kg: 5\n");
+  EXPECT_THAT(m, HasSubstr(":1:"));
+}
+
+}  // namespace
+}  // namespace dlmsim::scenario
