@@ -41,6 +41,10 @@
       <geom name="slot_wall_right" class="world" type="box" size="0.22 0.02 0.1" pos="0 -0.21 0.1" material="slot"/>
       <site name="slot_marker" type="box" size="0.2 0.15 0.001" pos="0 0 0.001" rgba="0.3 0.8 0.4 0.25"/>
     </body>
+    <!-- A fixed wall, 1 m tall, its face at the body origin facing -x (for the DCM push). -->
+    <body name="wall" pos="0 20 0">
+      <geom name="wall_geom" class="world" type="box" size="0.05 1.0 0.5" pos="0.05 0 0.5" rgba="0.55 0.55 0.6 1"/>
+    </body>
     <body name="obstacle" pos="0 -20 0">
       <geom name="obstacle_geom" class="world" type="box" size="0.04 0.04 0.06" pos="0 0 0.06" rgba="0.4 0.4 0.4 1"/>
     </body>

@@ -32,6 +32,8 @@ dlmsim_test(schema_test SOURCES core/schema_test.cc LIBS dlmsim_core)
 dlmsim_test(scenario_test SOURCES scenario/scenario_test.cc LIBS dlmsim_scenario)
 dlmsim_test(link_test SOURCES hmi/link_test.cc LIBS dlmsim_hmi)
 dlmsim_test(balance_test SOURCES sim/balance_test.cc LIBS dlmsim_sim LABELS scenario)
+dlmsim_test(telelocomotion_test SOURCES sim/telelocomotion_test.cc LIBS dlmsim_sim LABELS scenario)
+dlmsim_test(pilot_test SOURCES pilot/pilot_test.cc LIBS dlmsim_sim LABELS scenario)
 dlmsim_test(cli_test SOURCES app/cli_test.cc LIBS dlmsim_core LABELS scenario)
 
 # The models must pass MuJoCo's own checker and urdfdom's.

@@ -145,6 +145,16 @@ int RunCommand(const RunOptions& o) {
                                paths.model_dir + "/hmi.xml", paths.urdf});
 
   WriteFileAtomic(out_dir + "/log.csv", simulation.log().ToCsv());
+  WriteFileAtomic(out_dir + "/states.bin", simulation.state_log().Serialize());
+  {
+    // The exact compiled model of the run, so `dlmsim render` replays states against it.
+    char err[512] = "";
+    const std::string tmp = out_dir + "/model.xml.tmp";
+    if (!mj_saveLastXML(tmp.c_str(), simulation.plant().model(), err, sizeof(err)) ||
+        std::rename(tmp.c_str(), (out_dir + "/model.xml").c_str()) != 0) {
+      throw InputError(out_dir + "/model.xml: cannot save the compiled model: " + err);
+    }
+  }
   WriteFileAtomic(out_dir + "/summary.json", j.dump(2) + "\n");
   if (!o.quiet) PrintTable(name, r, out_dir, std::cout);
   if (r.error) return kExitRuntime;

@@ -14,7 +14,9 @@ struct FeedbackParams {
   double moment_limit_nm = 20.0;
 };
 
-// Eq. 4: F_xH = γ_H (ξ_R − ξ_H) + (γ_H/γ_R) F_xR^ext, + pushes the operator forward.
+// Eq. 4: F_xH = γ_H (ξ_R − ξ_H) + (γ_H/γ_R) F_xR^ext, + pushes the operator forward: it pulls
+// the operator's DCM toward the robot's, in both sagittal modes (in P it also damps the
+// operator's sway, which would otherwise integrate into x_des).
 double SagittalFeedbackForce(const FeedbackParams& p, double xi_r, double xi_h, double f_ext_x_n);
 
 double Saturate(double v, double limit);

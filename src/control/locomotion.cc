@@ -45,9 +45,9 @@ double SagittalController::Update(Mode mode, const BaseState& s, double theta_h,
   // (θ̈ = 0 in Eq. 1); that lean then accelerates the base: ẍ ∝ θ.
   const double f_hold = -lin.A(3, 1) * theta_des_rad_ / lin.B(3);
   const Eigen::Vector2d err(s.theta_rad - theta_des_rad_, s.dtheta_rad_s - dtheta_des);
-  // While in D, keep x_des on the robot so a later D→P switch has nothing to correct.
-  x_des_m_ = s.x_m;
-  dx_des_m_s_ = s.dx_m_s;
+  // x and ẋ are not tracked in D: x_des keeps its last P value (stale by however far the
+  // robot has gone), which is why D→P must reset it (Eq. 6).
+  dx_des_m_s_ = 0.0;
   return f_hold - design_.K_dcm.dot(err);
 }
 

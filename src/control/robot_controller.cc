@@ -25,6 +25,7 @@ RobotController::RobotController(const RobotModel& model, const ControllerConfig
       arms_(model, config.arm) {}
 
 void RobotController::Reset(const RobotSensors& s) {
+  last_fresh_s_ = s.time_s;
   estimator_.Reset(s);
   estimator_.Update(s, LeanOffset(s), &status_.base);
   sagittal_.ResetPosition(status_.base);
@@ -56,7 +57,13 @@ void RobotController::ApplyModeChanges(const HmiSample& h) {
     SagittalController old_law = sagittal_;
     e.torque_old_law_nm =
         old_law.Update(status_.u_s, b, h.theta_h_rad, h.dtheta_h_rad_s, config_.dt_s) * config_.loco.wheel_radius_m;
-    if (status_.u_s == Mode::kD && h.u_s == Mode::kP) sagittal_.ResetPosition(b);  // Eq. 6
+    SagittalController reset_law = sagittal_;
+    reset_law.ResetPosition(b);
+    e.torque_reset_law_nm =
+        reset_law.Update(h.u_s, b, h.theta_h_rad, h.dtheta_h_rad_s, config_.dt_s) * config_.loco.wheel_radius_m;
+    if (status_.u_s == Mode::kD && h.u_s == Mode::kP && config_.apply_switch_resets) {
+      sagittal_.ResetPosition(b);  // Eq. 6: +x_des = −x_R
+    }
     e.ref_after = sagittal_.x_des_m();
     status_.u_s = h.u_s;
     RecordSwitch(e);
@@ -67,7 +74,12 @@ void RobotController::ApplyModeChanges(const HmiSample& h) {
     YawController old_law = yaw_;
     e.torque_old_law_nm = old_law.Update(status_.u_y, b, h.phi_h_rad, h.dphi_h_rad_s);
     e.ref_before = status_.u_y == Mode::kP ? yaw_.yaw_des_rad() : b.yaw_rad;
-    if (status_.u_y == Mode::kD && h.u_y == Mode::kP) yaw_.ResetOffset(b.yaw_rad, h.phi_h_rad);  // Eq. 12
+    YawController reset_law = yaw_;
+    if (h.u_y == Mode::kP) reset_law.ResetOffset(b.yaw_rad, h.phi_h_rad);
+    e.torque_reset_law_nm = reset_law.Update(h.u_y, b, h.phi_h_rad, h.dphi_h_rad_s);
+    if (status_.u_y == Mode::kD && h.u_y == Mode::kP && config_.apply_switch_resets) {
+      yaw_.ResetOffset(b.yaw_rad, h.phi_h_rad);  // Eq. 12: +φ_offset = −φ_R − k_y −φ_H
+    }
     status_.u_y = h.u_y;
     e.ref_after = h.u_y == Mode::kP ? config_.loco.k_y * h.phi_h_rad + yaw_.offset_rad() : b.yaw_rad;
     RecordSwitch(e);
@@ -80,11 +92,39 @@ void RobotController::ApplyModeChanges(const HmiSample& h) {
   }
 }
 
-void RobotController::Update(const RobotSensors& s, const HmiSample& h, Command* cmd, HapticFeedback* fb) {
+void RobotController::Update(const RobotSensors& s, const HmiSample& sample, Command* cmd, HapticFeedback* fb) {
   if (!started_) Reset(s);
   const double dt = config_.dt_s;
   estimator_.Update(s, LeanOffset(s), &status_.base);
   const BaseState& b = status_.base;
+
+  // Link watchdog: no fresh operator sample for longer than watchdog_s puts the robot in a
+  // safe hold (π_s P at zero speed where it is, π_y P on the present heading, arms held)
+  // until samples return; both edges reset the references so neither one lurches.
+  if (sample.seq != last_seq_) {
+    last_seq_ = sample.seq;
+    last_fresh_s_ = s.time_s;
+  }
+  const bool stale = s.time_s - last_fresh_s_ > config_.watchdog_s;
+  if (stale && !status_.watchdog_hold) {
+    status_.watchdog_hold = true;
+    ++status_.watchdog_events;
+    sagittal_.ResetPosition(b);
+    yaw_.ResetOffset(b.yaw_rad, 0.0);
+    hold_arm_q_ = s.arm_q_rad;
+  } else if (!stale && status_.watchdog_hold) {
+    status_.watchdog_hold = false;
+    if (sample.u_s == Mode::kP) sagittal_.ResetPosition(b);
+    if (sample.u_y == Mode::kP) yaw_.ResetOffset(b.yaw_rad, sample.phi_h_rad);
+  }
+  HmiSample held_sample;
+  if (status_.watchdog_hold) {
+    status_.watchdog_hold_s += dt;
+    held_sample.arm_q_rad = hold_arm_q_;  // neutral lean and yaw, all P, arms where they were
+    held_sample.seq = sample.seq;
+  }
+  const HmiSample& h = status_.watchdog_hold ? held_sample : sample;
+
   const int first_new_switch = switch_count_;
   ApplyModeChanges(h);
   for (int i = first_new_switch; i < switch_count_; ++i) switches_[i].time_s = s.time_s;
@@ -141,6 +181,8 @@ void RobotController::Update(const RobotSensors& s, const HmiSample& h, Command*
   // DCMs of Eq. 3 / Eq. 4 from the robot's pitch and the operator's sample.
   status_.xi_r = b.theta_rad + b.dtheta_rad_s / config_.loco.omega_r;
   status_.xi_h = h.theta_h_rad + h.dtheta_h_rad_s / config_.loco.omega_h;
+  status_.theta_h_rad = h.theta_h_rad;
+  status_.phi_h_rad = h.phi_h_rad;
   fb->time_s = s.time_s;
   fb->force_x_n = SagittalFeedbackForce(config_.feedback, status_.xi_r, status_.xi_h, 0.0);
   fb->moment_z_nm = 0.0;

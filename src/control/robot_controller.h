@@ -24,6 +24,8 @@ struct ControllerConfig {
   double dcm_r = 1.0;
   ArmParams arm;
   FeedbackParams feedback;
+  double watchdog_s = 0.1;            // no fresh operator sample for longer: safe hold
+  bool apply_switch_resets = true;    // Eq. 6 / Eq. 12 (off only for the bumpless ablation)
   double fall_pitch_rad = 0.8;        // beyond this the robot cannot recover: safe state
   double fallen_wheel_damping = 0.3;  // N·m·s/rad on each wheel in the safe state
 };
@@ -41,7 +43,10 @@ struct SwitchEvent {
   double torque_before_nm = 0.0;   // the mapping's wheel torque in the last step before
   double torque_after_nm = 0.0;    // ... and in the first step after the switch
   double torque_old_law_nm = 0.0;  // what the old law would have commanded at the switch step
-  double ref_before = 0.0;         // x_des (m) or φ_des (rad) before / after the switch
+  // What the new law commands at the switch step with its references reset from the state
+  // (Eq. 6, Eq. 12): the torque a bumpless switch is allowed to jump to.
+  double torque_reset_law_nm = 0.0;
+  double ref_before = 0.0;  // x_des (m) or φ_des (rad) before / after the switch
   double ref_after = 0.0;
 };
 
@@ -51,11 +56,15 @@ struct ControllerStatus {
   Mode u_s = Mode::kP, u_y = Mode::kP, u_a = Mode::kP;
   double x_des_m = 0.0, dx_des_m_s = 0.0, yaw_des_rad = 0.0, theta_des_rad = 0.0;
   double xi_r = 0.0, xi_h = 0.0;
-  double wheel_force_n = 0.0;       // sagittal (π_s) output
-  double sagittal_torque_nm = 0.0;  // F·r_w, both wheels together
-  double yaw_torque_nm = 0.0;       // τ_y, added differentially
+  double theta_h_rad = 0.0, phi_h_rad = 0.0;  // the operator sample the controller acted on
+  double wheel_force_n = 0.0;                 // sagittal (π_s) output
+  double sagittal_torque_nm = 0.0;            // F·r_w, both wheels together
+  double yaw_torque_nm = 0.0;                 // τ_y, added differentially
   bool fallen = false;
   double fall_time_s = -1.0;
+  bool watchdog_hold = false;  // link silent for > watchdog_s: holding in place
+  int watchdog_events = 0;
+  double watchdog_hold_s = 0.0;  // total time spent holding
 };
 
 class RobotController {
@@ -93,6 +102,9 @@ class RobotController {
   bool switch_overflow_ = false;
   int pending_s_ = -1, pending_y_ = -1;  // index of a switch awaiting its torque_after
   double last_sagittal_torque_nm_ = 0.0, last_yaw_torque_nm_ = 0.0;
+  std::uint32_t last_seq_ = 0;
+  double last_fresh_s_ = 0.0;
+  std::array<std::array<double, kArmJoints>, kArms> hold_arm_q_{};
   bool started_ = false;
 };
 

@@ -1,5 +1,6 @@
 #include "core/schema.h"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -250,7 +251,8 @@ bool Schema::IsSection(const std::string& prefix) const {
   return false;
 }
 
-void Schema::Walk(const YAML::Node& node, const std::string& prefix, const std::string& file) const {
+void Schema::Walk(const YAML::Node& node, const std::string& prefix, const std::string& file,
+                  const std::vector<std::string>& skip) const {
   std::set<std::string> seen;
   for (const auto& kv : node) {
     const YAML::Node& k = kv.first;
@@ -261,6 +263,7 @@ void Schema::Walk(const YAML::Node& node, const std::string& prefix, const std::
     }
     const std::string key = prefix.empty() ? name : prefix + "." + name;
     if (!seen.insert(name).second) throw InputError(Where(file, k) + ": " + key + ": duplicate key");
+    if (prefix.empty() && std::find(skip.begin(), skip.end(), name) != skip.end()) continue;
     const YAML::Node& v = kv.second;
     if (const SchemaField* f = Find(key)) {
       const std::string where = Where(file, v.IsNull() ? k : v);
@@ -270,7 +273,7 @@ void Schema::Walk(const YAML::Node& node, const std::string& prefix, const std::
     }
     if (IsSection(key)) {
       if (!v.IsMap()) throw InputError(Where(file, k) + ": " + key + ": expected a mapping of keys, got " + Shown(v));
-      Walk(v, key, file);
+      Walk(v, key, file, {});
       continue;
     }
     // Name the keys that would have been valid here.
@@ -282,14 +285,16 @@ void Schema::Walk(const YAML::Node& node, const std::string& prefix, const std::
       const std::string rest = f.key.substr(p.size());
       names.insert(rest.substr(0, rest.find('.')));
     }
+    for (const auto& n : skip) names.insert(n);
     for (const auto& n : names) valid += (valid.empty() ? "" : ", ") + n;
     throw InputError(Where(file, k) + ": unknown key '" + key + "' (expected one of: " + valid + ")");
   }
 }
 
-void Schema::ApplyDocument(const YAML::Node& root, const std::string& file) const {
+void Schema::ApplyDocument(const YAML::Node& root, const std::string& file,
+                           const std::vector<std::string>& skip) const {
   if (!root.IsMap()) throw InputError(Where(file, root) + ": expected a YAML mapping of keys at the top level");
-  Walk(root, "", file);
+  Walk(root, "", file, skip);
 }
 
 void Schema::ApplyOverride(const std::string& assignment) const {

@@ -34,7 +34,8 @@ class Schema {
   void Custom(SchemaField field) { fields_.push_back(std::move(field)); }
 
   // Applies a parsed document (root must be a mapping). `file` names it in errors.
-  void ApplyDocument(const YAML::Node& root, const std::string& file) const;
+  // Top-level keys in `skip` are left to the caller (e.g. a list it walks itself).
+  void ApplyDocument(const YAML::Node& root, const std::string& file, const std::vector<std::string>& skip = {}) const;
   // Applies one "key=value" override; the value is parsed as YAML.
   void ApplyOverride(const std::string& assignment) const;
 
@@ -45,7 +46,8 @@ class Schema {
   std::string SourceOf(const std::string& key) const;
 
  private:
-  void Walk(const YAML::Node& node, const std::string& prefix, const std::string& file) const;
+  void Walk(const YAML::Node& node, const std::string& prefix, const std::string& file,
+            const std::vector<std::string>& skip) const;
   std::vector<SchemaField> fields_;
   mutable std::vector<std::pair<std::string, std::string>> sources_;
   void NoteSource(const std::string& key, const std::string& where) const;

@@ -20,7 +20,9 @@ struct Observation {
   double time_s = 0.0;
   Pose2d robot, box, slot;
   double robot_pitch_rad = 0.0;
-  double robot_speed_m_s = 0.0;
+  double robot_speed_m_s = 0.0;  // along its heading
+  double robot_yaw_rate_rad_s = 0.0;
+  double box_speed_m_s = 0.0;
   HmiSample self;               // own body state as the HMI measures it (proprioception)
   double haptic_force_n = 0.0;  // felt at the torso
   double haptic_moment_nm = 0.0;
@@ -34,18 +36,6 @@ struct Intent {
   Mode u_s = Mode::kP, u_y = Mode::kP, u_a = Mode::kP;
 };
 
-class Pilot {
- public:
-  virtual ~Pilot() = default;
-  virtual void Act(const Observation& obs, Intent* intent) = 0;
-};
-
-// Holds the neutral stance: upright, facing forward, arms at their zero pose, all P.
-class NeutralPilot final : public Pilot {
- public:
-  void Act(const Observation& obs, Intent* intent) override;
-};
-
 // A person's balance on the HMI: a stiffness–damping posture controller about the lean
 // target with gravity compensation, and the same about the yaw target.
 struct BalanceParams {
@@ -53,6 +43,19 @@ struct BalanceParams {
   double pitch_zeta = 0.9;
   double yaw_omega_n = 6.0;
   double yaw_zeta = 0.9;
+  // Integral action on the lean error (1/s). Off by default: standing, the operator yields
+  // to the haptic force (that is how it informs them); a deliberate lean holds itself (the
+  // lean behaviour adapts its target).
+  double pitch_integral_per_s = 0.0;
+};
+
+class Pilot {
+ public:
+  virtual ~Pilot() = default;
+  virtual void Act(const Observation& obs, Intent* intent) = 0;
+  // How long ago the world the pilot sees happened (the loop applies it), s.
+  virtual double reaction_delay_s() const { return 0.0; }
+  virtual BalanceParams balance() const { return {}; }
 };
 
 struct OperatorEfforts {
@@ -60,8 +63,22 @@ struct OperatorEfforts {
   double yaw_moment_nm = 0.0;
 };
 
-OperatorEfforts Balance(const BalanceParams& p, double mass_kg, double com_height_m, double pitch_inertia,
-                        double yaw_inertia, const HmiSample& self, const Intent& intent);
+// The operator's balance on the HMI pendulum: I θ̈ = m g h sin θ + τ_ankle + F_xH h cos θ.
+class BalanceStrategy {
+ public:
+  BalanceStrategy(const BalanceParams& p, double mass_kg, double com_height_m, double pitch_inertia, double yaw_inertia)
+      : p_(p),
+        mass_kg_(mass_kg),
+        com_height_m_(com_height_m),
+        pitch_inertia_(pitch_inertia),
+        yaw_inertia_(yaw_inertia) {}
+  OperatorEfforts Step(const HmiSample& self, const Intent& intent, double dt_s);
+
+ private:
+  BalanceParams p_;
+  double mass_kg_, com_height_m_, pitch_inertia_, yaw_inertia_;
+  double lean_integral_rad_s_ = 0.0;
+};
 
 }  // namespace dlmsim::pilot
 

@@ -69,12 +69,15 @@ class Grader {
  public:
   virtual ~Grader() = default;
   virtual void Observe(const StepView& v) = 0;
-  virtual void Finish(GradeReport* report) = 0;
+  // `ctrl` gives the switch log (the mode manager records every switch for graders).
+  virtual void Finish(const control::RobotController& ctrl, GradeReport* report) = 0;
 };
 
-// Metrics every run reports: mode time shares and switches per mapping, peak haptics.
+// Metrics every run reports (mode time shares and switches per mapping, peak haptics) and
+// the criteria every run is held to: haptic_limits and bumpless_switches.
 class CommonMetrics {
  public:
+  explicit CommonMetrics(const GradingConfig& g) : g_(g) {}
   void Observe(const StepView& v, double dt_s);
   void Finish(const control::RobotController& ctrl, GradeReport* report) const;
 
@@ -85,6 +88,66 @@ class CommonMetrics {
   double path_m_ = 0.0;
   double last_x_ = 0.0, last_y_ = 0.0;
   bool has_last_ = false;
+  GradingConfig g_;
+  int watchdog_events_ = 0;
+  double watchdog_hold_s_ = 0.0;
+};
+
+// Velocity tracking in π_s(P): steady speed k_v·θ_H, and a stop where the lean ended.
+class VelocityTrackingGrader final : public Grader {
+ public:
+  explicit VelocityTrackingGrader(const GradingConfig& g) : g_(g) {}
+  void Observe(const StepView& v) override;
+  void Finish(const control::RobotController& ctrl, GradeReport* report) override;
+
+ private:
+  GradingConfig g_;
+  double speed_sum_ = 0.0, theta_sum_ = 0.0;
+  long steady_n_ = 0;
+  bool lean_ended_ = false;
+  double end_x_ = 0.0, end_y_ = 0.0, end_t_ = -1.0, end_remaining_m_ = 0.0, end_yaw_ = 0.0;
+  double final_x_ = 0.0, final_y_ = 0.0, final_speed_ = 0.0;
+  double max_pitch_ = 0.0;
+  FallContactDetector fall_;
+};
+
+// Turn in place: π_y(D) through a full turn, D→P stops it without a heading jump, and
+// π_y(P) then tracks k_y φ_H + φ_offset.
+class TurnInPlaceGrader final : public Grader {
+ public:
+  explicit TurnInPlaceGrader(const GradingConfig& g) : g_(g) {}
+  void Observe(const StepView& v) override;
+  void Finish(const control::RobotController& ctrl, GradeReport* report) override;
+
+ private:
+  GradingConfig g_;
+  bool started_ = false;
+  double yaw0_ = 0.0, last_yaw_ = 0.0, yaw_ = 0.0, max_turned_ = 0.0;
+  double max_track_err_ = 0.0;
+  long track_n_ = 0;
+  // The robot's yaw rate over time (200 Hz) for the settle time after the D→P switch.
+  std::vector<float> rate_;
+  double max_pitch_ = 0.0;
+  FallContactDetector fall_;
+};
+
+// DCM push: in π_s(D) the robot accelerates with the lean, and when an obstacle holds it
+// back the haptic force opposes the operator's lean.
+class DcmPushGrader final : public Grader {
+ public:
+  explicit DcmPushGrader(const GradingConfig& g) : g_(g) {}
+  void Observe(const StepView& v) override;
+  void Finish(const control::RobotController& ctrl, GradeReport* report) override;
+
+ private:
+  GradingConfig g_;
+  std::vector<char> wall_geom_;
+  bool contact_ = false;
+  double contact_t_ = -1.0;
+  long leaning_contact_n_ = 0, opposing_n_ = 0;
+  double free_v0_ = 0.0, free_v1_ = 0.0, free_t0_ = -1.0, free_t1_ = -1.0;
+  double max_pitch_ = 0.0;
+  FallContactDetector fall_;
 };
 
 // Station keeping (foundation issue): stays upright, stays put, rejects a push.
@@ -92,7 +155,7 @@ class StationKeepingGrader final : public Grader {
  public:
   StationKeepingGrader(const GradingConfig& g, const Push& push) : g_(g), push_(push) {}
   void Observe(const StepView& v) override;
-  void Finish(GradeReport* report) override;
+  void Finish(const control::RobotController& ctrl, GradeReport* report) override;
 
  private:
   GradingConfig g_;

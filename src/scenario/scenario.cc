@@ -10,7 +10,7 @@ Schema ScenarioSchema(Scenario* s) {
   Schema k;
   k.String("name", &s->name);
   k.String("description", &s->description);
-  k.Enum("task", &s->task, {"station_keeping"});
+  k.Enum("task", &s->task, {"station_keeping", "velocity_tracking", "turn_in_place", "dcm_push"});
   k.Number("duration_s", &s->duration_s, 0.01, 3600.0);
   k.Unsigned("seed", &s->seed);
   k.Enum("world.scene", &s->scene, {"box", "carry"});
@@ -20,6 +20,7 @@ Schema ScenarioSchema(Scenario* s) {
   k.Vec3("world.box.pose", &s->box.pose, -1e3, 1e3);
   k.Vec3("world.slot.pose", &s->slot_pose, -1e3, 1e3);
   k.Vec3("world.obstacle.pose", &s->obstacle_pose, -1e3, 1e3);
+  k.Vec3("world.wall.pose", &s->wall_pose, -1e3, 1e3);
   k.Number("link.delay_ms", &s->link.delay_ms, 0.0, 2000.0);
   k.Number("link.jitter_ms", &s->link.jitter_ms, 0.0, 1000.0);
   k.Number("link.loss", &s->link.loss, 0.0, 1.0);
@@ -30,6 +31,7 @@ Schema ScenarioSchema(Scenario* s) {
   k.Number("feedback.force_gain", &s->feedback.force_gain, 0.0, 10.0);
   k.Bool("feedback.force_contact_term", &s->feedback.force_contact_term);
   k.String("pilot", &s->pilot);
+  pilot::DeclareSettings(&k, "operator", &s->operator_settings);
   k.Number("disturbance.push.t_s", &s->push.t_s, -1.0, 3600.0);
   k.Number("disturbance.push.duration_s", &s->push.duration_s, 0.0, 10.0);
   k.Vec3("disturbance.push.force_n", &s->push.force_n, -1000.0, 1000.0);
@@ -37,6 +39,22 @@ Schema ScenarioSchema(Scenario* s) {
   k.Number("grading.drift_m", &s->grading.drift_m, 0.0, 100.0);
   k.Number("grading.recover_by_s", &s->grading.recover_by_s, 0.0, 3600.0);
   k.Number("grading.recover_tol_m", &s->grading.recover_tol_m, 0.0, 100.0);
+  k.Number("grading.bumpless_nm", &s->grading.bumpless_nm, 0.0, 100.0);
+  k.Number("grading.haptic_force_n", &s->grading.haptic_force_n, 0.0, 1e4);
+  k.Number("grading.haptic_moment_nm", &s->grading.haptic_moment_nm, 0.0, 1e3);
+  k.Number("grading.steady_from_s", &s->grading.steady_from_s, -1.0, 3600.0);
+  k.Number("grading.steady_to_s", &s->grading.steady_to_s, -1.0, 3600.0);
+  k.Number("grading.speed_tol", &s->grading.speed_tol, 0.0, 10.0);
+  k.Number("grading.rest_tol_m", &s->grading.rest_tol_m, 0.0, 100.0);
+  k.Number("grading.turn_deg", &s->grading.turn_deg, 0.0, 1e5);
+  k.Number("grading.settle_s", &s->grading.settle_s, 0.0, 3600.0);
+  k.Number("grading.settle_rate_rad_s", &s->grading.settle_rate_rad_s, 0.0, 10.0);
+  k.Number("grading.heading_jump_deg", &s->grading.heading_jump_deg, 0.0, 360.0);
+  k.Number("grading.yaw_track_deg", &s->grading.yaw_track_deg, 0.0, 360.0);
+  k.Number("grading.oppose_fraction", &s->grading.oppose_fraction, 0.0, 1.0);
+  k.Number("video.rate_hz", &s->video_rate_hz, 1.0, 1000.0);
+  k.Bool("controller.apply_switch_resets", &s->apply_switch_resets);
+  k.Number("controller.watchdog_s", &s->watchdog_s, 0.005, 10.0);
   k.Enum("expect.verdict", &s->expect.verdict, {"pass", "fail"});
   k.StringList("expect.failing", &s->expect.failing);
   return k;
@@ -56,6 +74,29 @@ Scenario LoadScenario(const std::string& path, const std::vector<std::string>& o
     if (where.empty()) where = file;
     throw InputError(where + ": disturbance.push.t_s: expected a time within duration_s (" +
                      std::to_string(s.duration_s) + " s)");
+  }
+  // A pilot file is found next to the scenario, then from the repository root above it.
+  if (s.pilot != "neutral") {
+    namespace fs = std::filesystem;
+    std::vector<fs::path> candidates = {fs::path(s.pilot)};
+    if (!path.empty() && fs::path(s.pilot).is_relative()) {
+      const fs::path dir = fs::path(path).parent_path();
+      candidates.insert(candidates.begin(), {dir / s.pilot, dir.parent_path() / s.pilot});
+    }
+    bool found = false;
+    for (const auto& c : candidates) {
+      std::error_code ec;
+      if (fs::is_regular_file(c, ec)) {
+        s.pilot = c.lexically_normal().string();
+        found = true;
+        break;
+      }
+    }
+    if (!found) {
+      std::string where = schema.SourceOf("pilot");
+      throw InputError((where.empty() ? file : where) + ": pilot: no pilot file '" + s.pilot +
+                       "' (expected 'neutral' or a pilot YAML file)");
+    }
   }
   // The name becomes a directory under results/: keep it a plain file name.
   const bool name_ok = s.name.find_first_not_of("ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789_.-") ==

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "core/schema.h"
+#include "pilot/settings.h"
 
 namespace dlmsim::scenario {
 
@@ -45,6 +46,19 @@ struct GradingConfig {
   double drift_m = 0.02;
   double recover_by_s = 20.0;
   double recover_tol_m = 0.05;
+  double bumpless_nm = 1.0;       // torque jump allowed beyond the new law's own demand
+  double haptic_force_n = 400.0;  // HMI limits the run is held to
+  double haptic_moment_nm = 20.0;
+  double steady_from_s = -1.0;  // window for steady-state checks (velocity, yaw tracking)
+  double steady_to_s = -1.0;
+  double speed_tol = 0.10;   // relative speed error allowed (velocity tracking)
+  double rest_tol_m = 0.05;  // stop within this of where the lean ended
+  double turn_deg = 360.0;   // turn in place: at least this much
+  double settle_s = 2.0;     // heading settles within this after D→P
+  double settle_rate_rad_s = 0.05;
+  double heading_jump_deg = 1.0;
+  double yaw_track_deg = 3.0;
+  double oppose_fraction = 0.9;  // dcm push: share of leaning contact time F_xH < 0
 };
 
 struct Expectation {
@@ -64,12 +78,17 @@ struct Scenario {
   BoxSettings box;
   std::array<double, 3> slot_pose{2.5, 0.7, 25.0};
   std::array<double, 3> obstacle_pose{0.0, -20.0, 0.0};
+  std::array<double, 3> wall_pose{0.0, 20.0, 0.0};  // a fixed wall (parked out of the way)
   LinkConfig link;
   FeedbackConfig feedback;
-  std::string pilot = "neutral";
+  std::string pilot = "neutral";  // "neutral" or a pilot file (resolved to a path on load)
+  pilot::PilotSettings operator_settings = pilot::UnsetSettings();  // operator.* overrides
   Push push;
   GradingConfig grading;
   Expectation expect;
+  double video_rate_hz = 30.0;
+  bool apply_switch_resets = true;  // controller.apply_switch_resets (ablation of Eq. 6/12)
+  double watchdog_s = 0.1;          // controller.watchdog_s  // rate of the logged simulation states (states.bin)
 };
 
 // Declares every key of a scenario, bound to `s`.

@@ -32,6 +32,7 @@ WorldIndex ResolveWorld(const mjModel* m) {
   }
   w.slot_body = mj_name2id(m, mjOBJ_BODY, "slot");
   w.obstacle_body = mj_name2id(m, mjOBJ_BODY, "obstacle");
+  w.wall_body = mj_name2id(m, mjOBJ_BODY, "wall");
   w.floor_geom = mj_name2id(m, mjOBJ_GEOM, "floor");
   return w;
 }
@@ -60,6 +61,7 @@ void SetUpWorld(const Scenario& s, plant::Plant* plant, WorldIndex* index) {
   };
   place_static(w.slot_body, s.slot_pose);
   place_static(w.obstacle_body, s.obstacle_pose);
+  place_static(w.wall_body, s.wall_pose);
   mj_setConst(m, d);
   mj_resetData(m, d);
   // Robot start pose: wheels on the floor, upright, heading yaw.

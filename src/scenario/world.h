@@ -11,7 +11,7 @@ namespace dlmsim::scenario {
 // Ids of the world's objects in the compiled scene (-1 where a scene has none).
 struct WorldIndex {
   int box_body = -1, box_geom = -1, box_qpos = -1, box_qvel = -1;
-  int slot_body = -1, obstacle_body = -1;
+  int slot_body = -1, obstacle_body = -1, wall_body = -1;
   int floor_geom = -1;
 };
 

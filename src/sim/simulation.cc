@@ -15,12 +15,6 @@
 namespace dlmsim::sim {
 namespace {
 
-std::unique_ptr<pilot::Pilot> MakePilot(const scenario::Scenario& s) {
-  if (s.pilot == "neutral") return std::make_unique<pilot::NeutralPilot>();
-  throw InputError((s.file.empty() ? std::string("scenario") : s.file) + ": pilot: unknown pilot '" + s.pilot +
-                   "' (expected one of: neutral)");
-}
-
 hmi::LinkSettings ToLinkSettings(const scenario::LinkConfig& c) {
   hmi::LinkSettings l;
   l.delay_ms = c.delay_ms;
@@ -70,7 +64,8 @@ const std::vector<std::string>& Log::Columns() {
                                                     "box_x_m",
                                                     "box_y_m",
                                                     "box_yaw_rad",
-                                                    "fallen"};
+                                                    "fallen",
+                                                    "watchdog"};
   return kColumns;
 }
 
@@ -102,12 +97,13 @@ std::string Log::ToCsv() const {
 
 Simulation::Simulation(const scenario::Scenario& s, const Paths& paths)
     : scenario_(s),
+      hmi_(paths.model_dir + "/hmi.xml", hmi::HmiLimits{}),
       robot_model_(control::RobotModel::FromUrdfFile(paths.urdf)),
       plant_(std::make_unique<plant::Plant>(LoadScene(s, paths), paths.model_dir + "/scene_" + s.scene + ".xml")),
-      hmi_(paths.model_dir + "/hmi.xml", hmi::HmiLimits{}),
       link_(ToLinkSettings(s.link), s.seed, plant_->model()->opt.timestep),
-      pilot_(MakePilot(s)),
-      grader_(scenario::MakeGrader(s)) {
+      pilot_(pilot::MakePilot(s.pilot, s.operator_settings, s.seed)),
+      grader_(scenario::MakeGrader(s)),
+      common_(s.grading) {
   dt_s_ = plant_->model()->opt.timestep;
   if (std::abs(dt_s_ - 0.001) > 1e-12) throw InputError("scene: physics step must be 1 ms");
   log_every_ = static_cast<int>(std::lround(1.0 / (200.0 * dt_s_)));
@@ -119,12 +115,23 @@ Simulation::Simulation(const scenario::Scenario& s, const Paths& paths)
   cc.feedback.gamma_h_n = hmi_.body().mass_kg * control::kGravity;
   cc.feedback.force_gain = s.feedback.force_gain;
   cc.feedback.contact_term = s.feedback.force_contact_term;
+  cc.apply_switch_resets = s.apply_switch_resets;
+  cc.watchdog_s = s.watchdog_s;
   controller_ = std::make_unique<control::RobotController>(robot_model_, cc);
 
   plant_->ReadSensors(&sensors_);
   controller_->Reset(sensors_);
+  const auto& body = hmi_.body();
+  balance_ = std::make_unique<pilot::BalanceStrategy>(pilot_->balance(), body.mass_kg, body.com_height_m,
+                                                      body.pitch_inertia_ankle, body.yaw_inertia);
+  // What the pilot sees is `reaction_delay_s` old: a ring of world snapshots, one per step.
+  delay_steps_ = std::lround(pilot_->reaction_delay_s() / dt_s_);
+  seen_.assign(static_cast<std::size_t>(delay_steps_) + 1, ObserveWorld());
   const std::size_t rows = static_cast<std::size_t>(s.duration_s * 200.0) + 2;
   log_.Reserve(rows);
+  state_every_ = std::max(1L, std::lround(1.0 / (s.video_rate_hz * dt_s_)));
+  state_log_.Reset(plant_->model(), 1.0 / (state_every_ * dt_s_), s.duration_s);
+  RecordState();
 }
 
 void Simulation::Step() {
@@ -132,8 +139,9 @@ void Simulation::Step() {
   // Operator side: what the HMI measures, what the pilot intends, how the body moves.
   hmi_.Measure(&operator_sample_);
   const HapticFeedback& felt = link_.downlink().Receive(t);
-  pilot::Observation obs;
-  obs.time_s = t;
+  seen_[static_cast<std::size_t>(step_ % static_cast<long>(seen_.size()))] = ObserveWorld();
+  pilot::Observation obs = seen_[static_cast<std::size_t>((step_ + 1) % static_cast<long>(seen_.size()))];
+  obs.time_s = t;  // the pilot acts now, on what it saw reaction_delay_s ago
   obs.self = operator_sample_;
   obs.haptic_force_n = hmi_.applied_force_n();
   obs.haptic_moment_nm = hmi_.applied_moment_nm();
@@ -142,9 +150,7 @@ void Simulation::Step() {
   operator_sample_.u_s = intent_.u_s;
   operator_sample_.u_y = intent_.u_y;
   operator_sample_.u_a = intent_.u_a;
-  const auto& body = hmi_.body();
-  const pilot::OperatorEfforts efforts = pilot::Balance(
-      balance_, body.mass_kg, body.com_height_m, body.pitch_inertia_ankle, body.yaw_inertia, operator_sample_, intent_);
+  const pilot::OperatorEfforts efforts = balance_->Step(operator_sample_, intent_, dt_s_);
   hmi_.Step(efforts.ankle_torque_nm, efforts.yaw_moment_nm, felt);
 
   // The link samples both directions at 200 Hz.
@@ -177,6 +183,47 @@ void Simulation::Step() {
   grader_->Observe(v);
   common_.Observe(v, dt_s_);
   if (step_ % log_every_ == 0) Record();
+  if (step_ % state_every_ == 0) RecordState();
+}
+
+pilot::Observation Simulation::ObserveWorld() const {
+  // World truth as the first-person view shows it (the operator's eyes, not the robot's).
+  const mjData* d = plant_->data();
+  const scenario::TruePose p = scenario::RobotTruePose(d, plant_->index());
+  pilot::Observation o;
+  o.time_s = d->time;
+  o.robot = {p.x_m, p.y_m, p.yaw_rad};
+  o.robot_pitch_rad = p.pitch_rad;
+  const mjtNum* v = d->qvel + plant_->index().root_qvel;  // world-frame linear velocity
+  o.robot_speed_m_s = std::cos(p.yaw_rad) * v[0] + std::sin(p.yaw_rad) * v[1];
+  // Free-joint angular velocity is in the body frame; its world-z component is the yaw rate.
+  const mjtNum* r = d->xmat + 9 * plant_->index().root_body;
+  o.robot_yaw_rate_rad_s = r[6] * v[3] + r[7] * v[4] + r[8] * v[5];
+  if (world_.box_qpos >= 0) {
+    const mjtNum* bq = d->qpos + world_.box_qpos;
+    o.box = {bq[0], bq[1], 2.0 * std::atan2(bq[6], bq[3])};
+    const mjtNum* bv = d->qvel + world_.box_qvel;
+    o.box_speed_m_s = std::hypot(bv[0], bv[1]);
+  }
+  if (world_.slot_body >= 0) {
+    const mjtNum* sp = plant_->model()->body_pos + 3 * world_.slot_body;
+    const mjtNum* sq = plant_->model()->body_quat + 4 * world_.slot_body;
+    o.slot = {sp[0], sp[1], 2.0 * std::atan2(sq[3], sq[0])};
+  }
+  return o;
+}
+
+void Simulation::RecordState() {
+  const auto& c = controller_->status();
+  double overlay[kOverlayCount] = {};
+  overlay[kOverlayUs] = static_cast<double>(c.u_s);
+  overlay[kOverlayUy] = static_cast<double>(c.u_y);
+  overlay[kOverlayUa] = static_cast<double>(c.u_a);
+  overlay[kOverlayForceN] = hmi_.applied_force_n();
+  overlay[kOverlayMomentNm] = hmi_.applied_moment_nm();
+  overlay[kOverlayThetaH] = operator_sample_.theta_h_rad;
+  overlay[kOverlayPhiH] = operator_sample_.phi_h_rad;
+  state_log_.Record(plant_->model(), plant_->data(), overlay);
 }
 
 void Simulation::Record() {
@@ -219,6 +266,7 @@ void Simulation::Record() {
     for (int i = 0; i < 3; ++i) row[k++] = 0.0;
   }
   row[k++] = c.fallen ? 1.0 : 0.0;
+  row[k++] = c.watchdog_hold ? 1.0 : 0.0;
 }
 
 RunResult Simulation::Run() {
@@ -238,7 +286,7 @@ RunResult Simulation::Run() {
     }
   }
   r.sim_time_s = d->time;
-  grader_->Finish(&r.report);
+  grader_->Finish(*controller_, &r.report);
   common_.Finish(*controller_, &r.report);
   r.verdict = scenario::Decide(scenario_, r.report);
   for (int i = 0; i < controller_->switch_count(); ++i) r.switches.push_back(controller_->switch_event(i));

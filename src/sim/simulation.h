@@ -13,10 +13,12 @@
 #include "hmi/link.h"
 #include "hmi/operator_pendulum.h"
 #include "pilot/pilot.h"
+#include "pilot/scripted.h"
 #include "plant/plant.h"
 #include "scenario/grader.h"
 #include "scenario/scenario.h"
 #include "scenario/world.h"
+#include "sim/state_log.h"
 
 namespace dlmsim::sim {
 
@@ -61,28 +63,38 @@ class Simulation {
   void Step();
 
   const Log& log() const { return log_; }
+  const StateLog& state_log() const { return state_log_; }
   const plant::Plant& plant() const { return *plant_; }
   plant::Plant& mutable_plant() { return *plant_; }
   const control::RobotController& controller() const { return *controller_; }
   const control::RobotModel& robot_model() const { return robot_model_; }
   const hmi::OperatorPendulum& hmi() const { return hmi_; }
+  const pilot::ScriptedPilot& pilot() const { return *pilot_; }
   double time_s() const { return plant_->time_s(); }
 
  private:
   void Record();
+  void RecordState();
+  pilot::Observation ObserveWorld() const;
 
   scenario::Scenario scenario_;
+  // The HMI model is loaded before the scene so that the scene is MuJoCo's "last loaded
+  // XML", which mj_saveLastXML writes (model.xml, --save-model).
+  hmi::OperatorPendulum hmi_;
   control::RobotModel robot_model_;
   std::unique_ptr<plant::Plant> plant_;
   scenario::WorldIndex world_;
   std::unique_ptr<control::RobotController> controller_;
-  hmi::OperatorPendulum hmi_;
   hmi::Link link_;
-  std::unique_ptr<pilot::Pilot> pilot_;
-  pilot::BalanceParams balance_;
+  std::unique_ptr<pilot::ScriptedPilot> pilot_;
+  std::vector<pilot::Observation> seen_;  // world snapshots for the reaction delay
+  long delay_steps_ = 0;
+  std::unique_ptr<pilot::BalanceStrategy> balance_;
   std::unique_ptr<scenario::Grader> grader_;
   scenario::CommonMetrics common_;
   Log log_;
+  StateLog state_log_;
+  long state_every_ = 33;  // physics steps per logged state frame
 
   long step_ = 0;
   double dt_s_ = 0.001;

@@ -406,11 +406,11 @@ TEST_F(CliTest, ShortRunWritesSummaryAndLog) {
   EXPECT_THAT(r.out, HasSubstr("verdict: "));
   EXPECT_THAT(r.out, HasSubstr(out_dir));
 
-  // Only the two outputs remain: no temporary or probe files.
+  // Only the run's outputs remain: no temporary or probe files.
   std::vector<std::string> names;
   for (const auto& e : std::filesystem::directory_iterator(out_dir)) names.push_back(e.path().filename().string());
   std::sort(names.begin(), names.end());
-  EXPECT_EQ(names, (std::vector<std::string>{"log.csv", "summary.json"}));
+  EXPECT_EQ(names, (std::vector<std::string>{"log.csv", "model.xml", "states.bin", "summary.json"}));
 
   Json j;
   ASSERT_NO_THROW(j = Json::parse(ReadAll(out_dir + "/summary.json")));

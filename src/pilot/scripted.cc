@@ -1,0 +1,180 @@
+#include "pilot/scripted.h"
+
+#include <cmath>
+#include <filesystem>
+#include <numbers>
+
+#include "core/error.h"
+#include "pilot/behaviours.h"
+
+namespace dlmsim::pilot {
+namespace {
+
+Mode ToMode(char c, Mode keep) {
+  if (c == 'P') return Mode::kP;
+  if (c == 'D') return Mode::kD;
+  return keep;
+}
+
+}  // namespace
+
+std::vector<std::string> BehaviourNames() {
+  std::vector<std::string> v;
+  for (const auto& b : Behaviours()) v.push_back(b.name);
+  return v;
+}
+
+PilotSpec LoadPilotFile(const std::string& path) {
+  const YAML::Node root = LoadYamlFile(path, "pilot");
+  PilotSpec spec;
+  spec.file = path;
+  std::string description;
+  Schema top;
+  top.String("name", &spec.name);
+  top.String("description", &description);
+  DeclareSettings(&top, "settings", &spec.settings);
+  top.ApplyDocument(root, path, {"phases"});  // the phase list is walked below
+  const YAML::Node phases = root["phases"];
+  if (!phases) throw InputError(path + ": phases: missing (expected a list of phases)");
+  if (!phases.IsSequence() || phases.size() == 0) {
+    throw InputError(Where(path, phases) + ": phases: expected a non-empty list of phases");
+  }
+  for (const auto& ph : phases) {
+    const std::string where = Where(path, ph);
+    if (!ph.IsMap()) throw InputError(where + ": phase: expected a mapping with behaviour, modes, params, until");
+    PhaseSpec p;
+    p.where = where;
+    std::string s_mode = "-", y_mode = "-", a_mode = "-";
+    Schema k;
+    k.String("name", &p.name);
+    k.String("behaviour", &p.behaviour);
+    k.Enum("modes.s", &s_mode, {"P", "D"});
+    k.Enum("modes.y", &y_mode, {"P", "D"});
+    k.Enum("modes.a", &a_mode, {"P", "D"});
+    k.Number("until.time_s", &p.until.time_s, 0.0, 1e5);
+    k.Number("until.elapsed_s", &p.until.elapsed_s, 0.0, 1e5);
+    k.Number("until.turned_deg", &p.until.turned_deg, 0.0, 1e5);
+    k.Number("until.yaw_rate_below", &p.until.yaw_rate_below, 0.0, 100.0);
+    k.Number("until.distance_m", &p.until.distance_m, 0.0, 1e5);
+    k.Number("until.speed_below", &p.until.speed_below, 0.0, 100.0);
+    k.Number("until.timeout_s", &p.until.timeout_s, 0.0, 1e5);
+    k.ApplyDocument(ph, path, {"params"});  // params are the behaviour's to check
+    const YAML::Node params = ph["params"];
+    if (p.behaviour.empty()) throw InputError(where + ": phase: behaviour: missing");
+    p.s = s_mode[0];
+    p.y = y_mode[0];
+    p.a = a_mode[0];
+    MakeBehaviour(p.behaviour, params, path, where, spec.settings);  // validates the params
+    spec.phases.push_back(p);
+    spec.params.push_back(params ? YAML::Clone(params) : YAML::Node());
+  }
+  if (spec.name.empty()) spec.name = std::filesystem::path(path).stem().string();
+  return spec;
+}
+
+ScriptedPilot::ScriptedPilot(const PilotSpec& spec, const PilotSettings& settings, std::uint64_t seed)
+    : spec_(spec), settings_(settings), variability_(settings, seed), phases_(spec.phases) {
+  for (size_t i = 0; i < phases_.size(); ++i) {
+    behaviours_.push_back(MakeBehaviour(phases_[i].behaviour, spec.params[i], spec.file, phases_[i].where, settings));
+  }
+}
+
+const std::string& ScriptedPilot::phase_name() const {
+  if (phase_ < 0 || finished()) return done_name_;
+  return phases_[phase_].name.empty() ? phases_[phase_].behaviour : phases_[phase_].name;
+}
+
+void ScriptedPilot::StartPhase(int i, const Observation& obs) {
+  phase_ = i;
+  phase_start_s_ = obs.time_s;
+  start_yaw_ = yaw_unwrapped_;
+  start_x_ = obs.robot.x_m;
+  start_y_ = obs.robot.y_m;
+  if (finished()) return;
+  const PhaseSpec& p = phases_[i];
+  const Mode s = ToMode(p.s, want_s_), y = ToMode(p.y, want_y_), a = ToMode(p.a, want_a_);
+  if (s != want_s_) want_since_s_[0] = obs.time_s;
+  if (y != want_y_) want_since_s_[1] = obs.time_s;
+  if (a != want_a_) want_since_s_[2] = obs.time_s;
+  want_s_ = s;
+  want_y_ = y;
+  want_a_ = a;
+  behaviours_[i]->Start(obs);
+}
+
+bool ScriptedPilot::PhaseDone(const Observation& obs) const {
+  const Until& u = phases_[phase_].until;
+  const double elapsed = obs.time_s - phase_start_s_;
+  if (u.timeout_s >= 0.0 && elapsed >= u.timeout_s) return true;
+  bool any = false, all = true;
+  auto check = [&](bool set, bool holds) {
+    if (!set) return;
+    any = true;
+    all &= holds;
+  };
+  check(u.time_s >= 0.0, obs.time_s >= u.time_s);
+  check(u.elapsed_s >= 0.0, elapsed >= u.elapsed_s);
+  check(u.turned_deg >= 0.0, std::abs(yaw_unwrapped_ - start_yaw_) * 180.0 / std::numbers::pi >= u.turned_deg);
+  check(u.yaw_rate_below >= 0.0, std::abs(obs.robot_yaw_rate_rad_s) < u.yaw_rate_below);
+  check(u.distance_m >= 0.0, std::hypot(obs.robot.x_m - start_x_, obs.robot.y_m - start_y_) >= u.distance_m);
+  check(u.speed_below >= 0.0, std::abs(obs.robot_speed_m_s) < u.speed_below);
+  return any && all;
+}
+
+void ScriptedPilot::Act(const Observation& obs, Intent* intent) {
+  // The pilot tracks the robot's heading through full turns, as a person watching would.
+  if (!yaw_init_) {
+    last_yaw_ = obs.robot.yaw_rad;
+    yaw_unwrapped_ = obs.robot.yaw_rad;
+    yaw_init_ = true;
+  }
+  yaw_unwrapped_ += WrapAngle(obs.robot.yaw_rad - last_yaw_);
+  last_yaw_ = obs.robot.yaw_rad;
+
+  if (phase_ < 0) StartPhase(0, obs);
+  while (!finished() && PhaseDone(obs)) StartPhase(phase_ + 1, obs);
+
+  Intent in = held_;
+  if (!finished()) {
+    behaviours_[phase_]->Act(obs, obs.time_s - phase_start_s_, &in);
+  } else {
+    // After the last phase the operator stands still (and keeps the modes).
+    in.lean_rad = 0.0;
+    in.yaw_rad = obs.self.phi_h_rad;
+  }
+  double lean_noise = 0.0, yaw_noise = 0.0;
+  variability_.Sample(obs.time_s, 0.001, &lean_noise, &yaw_noise);
+  in.lean_rad += lean_noise;
+  in.yaw_rad += yaw_noise;
+  // Triggers change only after the pilot's trigger latency.
+  const double lat = settings_.trigger_latency_s;
+  if (obs.time_s - want_since_s_[0] >= lat) in.u_s = want_s_;
+  if (obs.time_s - want_since_s_[1] >= lat) in.u_y = want_y_;
+  if (obs.time_s - want_since_s_[2] >= lat) in.u_a = want_a_;
+  held_ = in;
+  *intent = in;
+}
+
+PilotSpec NeutralPilotSpec() {
+  PilotSpec spec;
+  spec.file = "neutral";
+  spec.name = "neutral";
+  PhaseSpec hold;
+  hold.name = "neutral";
+  hold.behaviour = "hold";
+  hold.s = hold.y = hold.a = 'P';
+  hold.where = "neutral pilot";
+  spec.phases.push_back(hold);
+  spec.params.emplace_back();
+  return spec;
+}
+
+std::unique_ptr<ScriptedPilot> MakePilot(const std::string& name_or_file, const PilotSettings& overrides,
+                                         std::uint64_t seed) {
+  const PilotSpec spec = name_or_file == "neutral" ? NeutralPilotSpec() : LoadPilotFile(name_or_file);
+  const PilotSettings settings = MergeSettings(spec.settings, overrides);
+  const std::uint64_t s = settings.seed != 0 ? settings.seed : seed;
+  return std::make_unique<ScriptedPilot>(spec, settings, s);
+}
+
+}  // namespace dlmsim::pilot

@@ -1,0 +1,109 @@
+// Scripted pilots as data (pilots/*.yaml): a sequence of phases, each naming a behaviour
+// with parameters, the modes it wants for π_s, π_y, π_A and the condition that ends it.
+// Behaviours are C++ (behaviours.cc), looked up by name; an unknown name is an input error
+// that lists the known ones.
+//
+//   name: turn_in_place
+//   settings: {reaction_delay_s: 0.15, sway_rad: 0.0}
+//   phases:
+//     - behaviour: hold
+//       until: {elapsed_s: 2}
+//     - behaviour: turn
+//       modes: {y: D}
+//       params: {angle_deg: 360}
+//       until: {turned_deg: 355, yaw_rate_below: 0.15}
+#ifndef DLMSIM_PILOT_SCRIPTED_H_
+#define DLMSIM_PILOT_SCRIPTED_H_
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "pilot/pilot.h"
+#include "pilot/settings.h"
+
+namespace dlmsim::pilot {
+
+// A phase ends when every condition that is set holds (AND), or at its timeout.
+struct Until {
+  double time_s = -1.0;          // absolute run time reached
+  double elapsed_s = -1.0;       // time in this phase
+  double turned_deg = -1.0;      // |robot yaw change| since the phase began
+  double yaw_rate_below = -1.0;  // |robot yaw rate| below, rad/s
+  double distance_m = -1.0;      // robot travel since the phase began
+  double speed_below = -1.0;     // |robot speed| below, m/s
+  double timeout_s = -1.0;       // ends the phase whatever the rest say
+};
+
+// The behaviour interface: targets for the operator's lean, torso yaw and arms.
+class Behaviour {
+ public:
+  virtual ~Behaviour() = default;
+  virtual void Start(const Observation& /*o*/) {}
+  virtual void Act(const Observation& o, double phase_time_s, Intent* intent) = 0;
+};
+
+struct PhaseSpec {
+  std::string name;
+  std::string behaviour;
+  char s = '-', y = '-', a = '-';  // 'P', 'D', or '-' to keep the previous phase's mode
+  Until until;
+  std::string where;  // file:line of the phase, for messages
+};
+
+struct PilotSpec {
+  std::string file;
+  std::string name;
+  PilotSettings settings;
+  std::vector<PhaseSpec> phases;
+  std::vector<YAML::Node> params;  // per phase, validated when the pilot is built
+};
+
+// Names of the behaviours, as listed in errors and `dlmsim validate`.
+std::vector<std::string> BehaviourNames();
+
+// Parses and validates a pilot file (behaviour names and their params included).
+PilotSpec LoadPilotFile(const std::string& path);
+
+class ScriptedPilot final : public Pilot {
+ public:
+  ScriptedPilot(const PilotSpec& spec, const PilotSettings& settings, std::uint64_t seed);
+  void Act(const Observation& obs, Intent* intent) override;
+  double reaction_delay_s() const override { return settings_.reaction_delay_s; }
+  BalanceParams balance() const override { return settings_.balance; }
+
+  int phase_index() const { return phase_; }
+  const std::string& phase_name() const;
+  bool finished() const { return phase_ >= static_cast<int>(phases_.size()); }
+
+ private:
+  void StartPhase(int i, const Observation& obs);
+  bool PhaseDone(const Observation& obs) const;
+
+  PilotSpec spec_;
+  PilotSettings settings_;
+  HumanVariability variability_;
+  std::vector<std::unique_ptr<Behaviour>> behaviours_;
+  std::vector<PhaseSpec> phases_;
+  int phase_ = -1;
+  double phase_start_s_ = 0.0;
+  double start_yaw_ = 0.0, yaw_unwrapped_ = 0.0, last_yaw_ = 0.0;
+  double start_x_ = 0.0, start_y_ = 0.0;
+  bool yaw_init_ = false;
+  Mode want_s_ = Mode::kP, want_y_ = Mode::kP, want_a_ = Mode::kP;
+  double want_since_s_[3] = {0.0, 0.0, 0.0};
+  Intent held_;  // last intent (modes latch through the trigger latency)
+  std::string done_name_ = "done";
+};
+
+// The built-in "neutral" pilot: one phase, hold, all mappings in P.
+PilotSpec NeutralPilotSpec();
+
+// Builds the pilot a scenario names ("neutral" or a pilot file) with the scenario's
+// `operator.*` overrides merged over the file's settings.
+std::unique_ptr<ScriptedPilot> MakePilot(const std::string& name_or_file, const PilotSettings& overrides,
+                                         std::uint64_t seed);
+
+}  // namespace dlmsim::pilot
+
+#endif  // DLMSIM_PILOT_SCRIPTED_H_

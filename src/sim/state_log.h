@@ -1,0 +1,79 @@
+// Full simulation state at the video rate, for offscreen rendering after the run
+// (`dlmsim render`): MuJoCo 2.2.2 has no mj_getState, so qpos, qvel, act, mocap and time are
+// logged explicitly, with the operator's pose and the overlay values beside them.
+//
+// File format (little-endian), `states.bin`:
+//   header: char magic[8] = "DLMSTATE"; uint32 version = 1; uint32 nq, nv, na, nmocap;
+//           uint32 n_overlay; double rate_hz; uint64 frame_count;
+//   frame:  double time, qpos[nq], qvel[nv], act[na], mocap_pos[3·nmocap],
+//           mocap_quat[4·nmocap], overlay[n_overlay]
+// The overlay columns are StateLog::OverlayNames(), in that order.
+#ifndef DLMSIM_SIM_STATE_LOG_H_
+#define DLMSIM_SIM_STATE_LOG_H_
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include <mujoco/mujoco.h>
+
+namespace dlmsim::sim {
+
+inline constexpr char kStateMagic[8] = {'D', 'L', 'M', 'S', 'T', 'A', 'T', 'E'};
+inline constexpr std::uint32_t kStateVersion = 1;
+
+struct StateHeader {
+  std::uint32_t nq = 0, nv = 0, na = 0, nmocap = 0, n_overlay = 0;
+  double rate_hz = 0.0;
+  std::uint64_t frame_count = 0;
+  std::size_t FrameDoubles() const { return 1 + nq + nv + na + 7 * nmocap + n_overlay; }
+};
+
+// Overlay values recorded per frame (what the video's text and gauges show).
+enum OverlayIndex : int {
+  kOverlayUs = 0,       // π_s mode (0 P, 1 D)
+  kOverlayUy,           // π_y mode
+  kOverlayUa,           // π_A mode
+  kOverlayForceN,       // haptic force on the operator
+  kOverlayMomentNm,     // haptic moment on the operator
+  kOverlayContactLeft,  // hand contact bits (0/1)
+  kOverlayContactRight,
+  kOverlayThetaH,  // operator pitch, rad (for the operator inset)
+  kOverlayPhiH,    // operator yaw, rad
+  kOverlayCount
+};
+
+class StateLog {
+ public:
+  static const std::vector<std::string>& OverlayNames();
+
+  // Sizes the buffer for `duration_s` at `rate_hz` (allocation happens here only).
+  void Reset(const mjModel* m, double rate_hz, double duration_s);
+  // Appends one frame (no allocation while within the reserved duration).
+  void Record(const mjModel* m, const mjData* d, const double* overlay);
+  std::string Serialize() const;
+
+  const StateHeader& header() const { return header_; }
+  double rate_hz() const { return header_.rate_hz; }
+
+ private:
+  StateHeader header_;
+  std::vector<double> frames_;
+};
+
+// A parsed states.bin. Throws InputError naming the file and what is wrong (bad magic,
+// version, sizes that disagree with the file length, non-finite values).
+struct StateFile {
+  StateHeader header;
+  std::vector<double> frames;  // header.frame_count × header.FrameDoubles()
+  const double* Frame(std::size_t i) const { return frames.data() + i * header.FrameDoubles(); }
+};
+StateFile ParseStateFile(const std::string& bytes, const std::string& source);
+StateFile ReadStateFile(const std::string& path);
+
+// Writes a frame back into mjData (time, qpos, qvel, act, mocap) for mj_forward.
+void ApplyFrame(const StateFile& f, std::size_t i, const mjModel* m, mjData* d);
+
+}  // namespace dlmsim::sim
+
+#endif  // DLMSIM_SIM_STATE_LOG_H_

@@ -1,0 +1,145 @@
+// Pilots: strict pilot files, behaviours by name, human-like variability that is seeded,
+// and closed-loop success across seeds.
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include "core/error.h"
+#include "pilot/behaviours.h"
+#include "pilot/scripted.h"
+#include "scenario/scenario.h"
+#include "sim/simulation.h"
+#include "test_paths.h"
+
+namespace dlmsim::pilot {
+namespace {
+
+using ::testing::HasSubstr;
+
+class PilotFileTest : public ::testing::Test {
+ protected:
+  std::string Write(const std::string& text) {
+    const std::string dir = ::testing::TempDir() + "/pilot_test";
+    std::filesystem::create_directories(dir);
+    const std::string path = dir + "/p" + std::to_string(n_++) + ".yaml";
+    std::ofstream(path) << text;
+    return path;
+  }
+  std::string Error(const std::string& text) {
+    try {
+      LoadPilotFile(Write(text));
+    } catch (const InputError& e) {
+      return e.what();
+    }
+    ADD_FAILURE() << "expected an InputError";
+    return "";
+  }
+  int n_ = 0;
+};
+
+TEST_F(PilotFileTest, ShippedPilotsLoad) {
+  for (const auto& e : std::filesystem::directory_iterator(dlmsim::testing::SourceDir() + "/pilots")) {
+    if (e.path().extension() != ".yaml") continue;
+    EXPECT_NO_THROW(LoadPilotFile(e.path().string())) << e.path();
+  }
+}
+
+TEST_F(PilotFileTest, UnknownBehaviourListsTheKnownOnes) {
+  const std::string m = Error("phases:\n  - behaviour: moonwalk\n");
+  EXPECT_THAT(m, HasSubstr(":2:"));
+  EXPECT_THAT(m, HasSubstr("moonwalk"));
+  for (const auto& name : BehaviourNames()) EXPECT_THAT(m, HasSubstr(name));
+}
+
+TEST_F(PilotFileTest, ParametersAreCheckedWithTheirLines) {
+  EXPECT_THAT(Error("phases:\n  - behaviour: lean\n    params:\n      tilt: 0.1\n"),
+              HasSubstr(":4: unknown parameter 'tilt'"));
+  EXPECT_THAT(Error("phases:\n  - behaviour: lean\n    params:\n      lean_rad: 3\n"),
+              HasSubstr(":4: params.lean_rad"));
+  EXPECT_THAT(Error("phases:\n  - behaviour: hold\n    modes: {s: X}\n"), HasSubstr("modes.s"));
+  EXPECT_THAT(Error("phases:\n  - behaviour: hold\n    until: {forever: 1}\n"), HasSubstr("until.forever"));
+  EXPECT_THAT(Error("settings:\n  reaction_delay_s: .nan\nphases:\n  - behaviour: hold\n"),
+              HasSubstr(":2: settings.reaction_delay_s"));
+  EXPECT_THAT(Error("name: x\n"), HasSubstr("phases"));
+  EXPECT_THAT(Error("phases: []\n"), HasSubstr("non-empty"));
+  EXPECT_THAT(Error("phases:\n  - modes: {s: P}\n"), HasSubstr("behaviour: missing"));
+}
+
+TEST_F(PilotFileTest, PhasesEndOnTheirConditionsAndTriggersWaitForTheLatency) {
+  PilotSpec spec =
+      LoadPilotFile(Write("settings: {trigger_latency_s: 0.1, reaction_delay_s: 0}\n"
+                          "phases:\n"
+                          "  - behaviour: hold\n    modes: {s: P}\n    until: {elapsed_s: 1}\n"
+                          "  - behaviour: lean\n    modes: {s: D}\n    params: {lean_rad: 0.05, ramp_s: 0, adapt_per_s: 0}\n"));
+  ScriptedPilot p(spec, spec.settings, 1);
+  Observation o;
+  Intent in;
+  for (int i = 0; i <= 1000; ++i) {
+    o.time_s = 0.001 * i;
+    p.Act(o, &in);
+  }
+  EXPECT_EQ(p.phase_index(), 1);  // the hold ended at 1 s
+  EXPECT_EQ(in.u_s, Mode::kP);    // ... but the trigger has not moved yet
+  for (int i = 1001; i <= 1101; ++i) {
+    o.time_s = 0.001 * i;
+    p.Act(o, &in);
+  }
+  EXPECT_EQ(in.u_s, Mode::kD);
+  EXPECT_DOUBLE_EQ(in.lean_rad, 0.05);
+}
+
+scenario::Scenario Load(const std::string& name, const std::vector<std::string>& overrides) {
+  return scenario::LoadScenario(dlmsim::testing::SourceDir() + "/scenarios/" + name + ".yaml", overrides);
+}
+
+TEST(PilotClosedLoopTest, TheSamePilotSucceedsWithTenSeeds) {
+  for (const char* name : {"station_keeping_P", "velocity_tracking", "turn_in_place"}) {
+    for (int seed = 1; seed <= 10; ++seed) {
+      sim::Simulation s(Load(name, {"seed=" + std::to_string(seed)}), sim::DefaultPaths());
+      const sim::RunResult r = s.Run();
+      EXPECT_EQ(r.verdict.verdict, "pass") << name << " seed " << seed << ": " << r.verdict.reason;
+    }
+  }
+}
+
+TEST(PilotClosedLoopTest, SeedsAndReactionDelayChangeTheRun) {
+  auto run = [](const std::vector<std::string>& o, std::string* csv) {
+    sim::Simulation s(Load("station_keeping_P", o), sim::DefaultPaths());
+    sim::RunResult r = s.Run();
+    *csv = s.log().ToCsv();
+    return r;
+  };
+  std::string a, b, c;
+  run({"seed=1", "duration_s=8"}, &a);
+  run({"seed=2", "duration_s=8"}, &b);
+  run({"seed=1", "duration_s=8"}, &c);
+  EXPECT_NE(a, b);  // pilot variability is visible
+  EXPECT_EQ(a, c);  // ... and seeded
+  auto drift = [](const sim::RunResult& r) {
+    for (const auto& [k, v] : r.report.metrics) {
+      if (k == "final_drift_m") return v;
+    }
+    return std::nan("");
+  };
+  std::string d0, d300;
+  const sim::RunResult r0 = run({"operator.reaction_delay_s=0", "duration_s=8"}, &d0);
+  sim::Simulation slow(Load("turn_in_place", {"operator.reaction_delay_s=0.3"}), sim::DefaultPaths());
+  sim::Simulation fast(Load("turn_in_place", {"operator.reaction_delay_s=0"}), sim::DefaultPaths());
+  const sim::RunResult rs = slow.Run(), rf = fast.Run();
+  double turned_slow = 0.0, turned_fast = 0.0;
+  for (const auto& [k, v] : rs.report.metrics) {
+    if (k == "turned_deg") turned_slow = v;
+  }
+  for (const auto& [k, v] : rf.report.metrics) {
+    if (k == "turned_deg") turned_fast = v;
+  }
+  // A late pilot brakes late: the turn overshoots more.
+  EXPECT_GT(turned_slow, turned_fast + 1.0);
+  EXPECT_TRUE(std::isfinite(drift(r0)));
+}
+
+}  // namespace
+}  // namespace dlmsim::pilot
