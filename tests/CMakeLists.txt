@@ -35,6 +35,12 @@ dlmsim_test(balance_test SOURCES sim/balance_test.cc LIBS dlmsim_sim LABELS scen
 dlmsim_test(telelocomotion_test SOURCES sim/telelocomotion_test.cc LIBS dlmsim_sim LABELS scenario)
 dlmsim_test(pilot_test SOURCES pilot/pilot_test.cc LIBS dlmsim_sim LABELS scenario)
 dlmsim_test(cli_test SOURCES app/cli_test.cc LIBS dlmsim_core LABELS scenario)
+dlmsim_test(arm_ik_test SOURCES control/arm_ik_test.cc LIBS dlmsim_control)
+dlmsim_test(impedance_test SOURCES control/impedance_test.cc LIBS dlmsim_control)
+dlmsim_test(arm_blend_test SOURCES control/arm_blend_test.cc LIBS dlmsim_control)
+dlmsim_test(contact_state_test SOURCES control/contact_state_test.cc LIBS dlmsim_control)
+dlmsim_test(wrench_estimator_test SOURCES control/wrench_estimator_test.cc LIBS dlmsim_control)
+dlmsim_test(arm_manipulation_test SOURCES control/arm_manipulation_test.cc LIBS dlmsim_control)
 
 # The models must pass MuJoCo's own checker and urdfdom's.
 foreach(f satyrr scene_box scene_carry hmi)
