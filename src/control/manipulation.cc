@@ -65,17 +65,34 @@ void ArmManipulation::Update(const RobotSensors& s, const HmiSample& h, const Ei
     ArmStepStatus& st = status_[a];
     ArmBlend& blend = blend_[a];
     if (h.u_a != blend.target()) blend.Start(blend.target(), h.u_a, t_s);
-    HumanToRobotArmIk(model_, p_.human, a, h.arm_q_rad[a], &st.ik);  // q_des = IK_H→R(q_H)
-    st.q_des_rad = st.ik.q_rad;
+    // q_des = IK_H→R(q_H). The exo angles arrive at the link's 200 Hz and are held between
+    // samples, so the IK runs only when they change.
+    if (!ik_valid_[a] || h.arm_q_rad[a] != ik_input_[a]) {
+      HumanToRobotArmIk(model_, p_.human, a, h.arm_q_rad[a], &st.ik);
+      st.q_des_rad = st.ik.q_rad;
+      st.x_des_m = model_.HandPosition(a, st.q_des_rad);  // Eq. 13
+      ik_input_[a] = h.arm_q_rad[a];
+      ik_valid_[a] = true;
+    }
     const ArmVector& q = s.arm_q_rad[a];
     const ArmVector& dq = s.arm_dq_rad_s[a];
-    joint_.JointPd(a, st.q_des_rad, zero, q, dq, gravity_torso, &st.tau_p_nm);  // π_A(P)
-    ImpedanceOutput imp;
-    ImpedanceTorque(model_, p_.impedance, a, st.q_des_rad, zero, q, dq, gravity_torso, &imp);  // π_A(D)
-    st.tau_d_nm = imp.tau_nm;
-    st.x_des_m = imp.x_des_m;
-    st.x_m = imp.x_m;
-    st.f_s_n = imp.f_s_n;
+    // Each law runs only while its torque is part of the blend.
+    const double d_weight = blend.DWeight(t_s);
+    if (d_weight < 1.0) {
+      joint_.JointPd(a, st.q_des_rad, zero, q, dq, gravity_torso, &st.tau_p_nm);  // π_A(P)
+    }
+    if (d_weight > 0.0) {
+      ImpedanceOutput imp;
+      ImpedanceTorque(model_, p_.impedance, a, st.q_des_rad, zero, q, dq, gravity_torso, &imp);  // π_A(D)
+      st.tau_d_nm = imp.tau_nm;
+      st.x_m = imp.x_m;
+      st.f_s_n = imp.f_s_n;
+    } else {
+      // In P the spring is not applied; report what it would be (Eq. 14) for the log.
+      st.x_m = model_.HandPosition(a, q);
+      const Eigen::Vector3d dx = model_.HandJacobian(a, q) * Eigen::Map<const Eigen::Vector4d>(dq.data());
+      st.f_s_n = p_.impedance.kx_n_m.cwiseProduct(st.x_des_m - st.x_m) - p_.impedance.kdx_n_s_m.cwiseProduct(dx);
+    }
     ArmVector tau;
     blend.Blend(st.tau_p_nm, st.tau_d_nm, t_s, &tau);  // Eq. 17, switched through the 70 ms α blend
     if (hold_weight > 0.0) {

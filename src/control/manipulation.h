@@ -103,6 +103,8 @@ class ArmManipulation {
   bool release_pending_ = false;  // SetHoldPose(false) seen, release starts at the next Update
   double release_start_s_ = 0.0;
   bool releasing_ = false;
+  std::array<ArmVector, kArms> ik_input_{};  // exo angles the cached IK was solved for
+  std::array<bool, kArms> ik_valid_{};
 };
 
 }  // namespace dlmsim::control

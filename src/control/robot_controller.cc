@@ -12,6 +12,7 @@ ControllerConfig DefaultControllerConfig(const RobotModel& model) {
   c.loco.track_m = b.track_m;
   c.loco.omega_r = std::sqrt(kGravity / b.com_height_m);
   c.feedback.gamma_r_n = b.total_mass_kg * kGravity;
+  c.moment.i_zr = b.yaw_inertia;
   return c;
 }
 
@@ -22,7 +23,9 @@ RobotController::RobotController(const RobotModel& model, const ControllerConfig
       estimator_(config.loco.wheel_radius_m),
       sagittal_(design_, config.loco),
       yaw_(config.loco),
-      arms_(model, config.arm) {}
+      arms_(model, config.manipulation),
+      contact_(config.contact),
+      wrench_(model) {}
 
 void RobotController::Reset(const RobotSensors& s) {
   last_fresh_s_ = s.time_s;
@@ -30,6 +33,7 @@ void RobotController::Reset(const RobotSensors& s) {
   estimator_.Update(s, LeanOffset(s), &status_.base);
   sagittal_.ResetPosition(status_.base);
   yaw_.ResetOffset(status_.base.yaw_rad, 0.0);
+  arms_.Reset(Mode::kP);
   started_ = true;
 }
 
@@ -160,19 +164,25 @@ void RobotController::Update(const RobotSensors& s, const HmiSample& sample, Com
   last_sagittal_torque_nm_ = status_.sagittal_torque_nm;
   last_yaw_torque_nm_ = status_.yaw_torque_nm;
 
-  // Arms: gravity in the torso frame from the IMU attitude (legs are rigid).
-  const Eigen::Matrix3d r_root = (Eigen::AngleAxisd(s.pitch_rad, Eigen::Vector3d::UnitY()) *
-                                  Eigen::AngleAxisd(s.roll_rad, Eigen::Vector3d::UnitX()))
-                                     .toRotationMatrix();
-  const Eigen::Matrix3d r_torso = r_root * model_.root_to_torso().linear();
-  const Eigen::Vector3d g_torso = r_torso.transpose() * Eigen::Vector3d(0.0, 0.0, -kGravity);
+  // Arms (π_A, Eq. 13–17): gravity in the torso frame from the IMU attitude (legs are rigid);
+  // a fall or a silent link holds them where they are.
+  const Eigen::Vector3d g_torso = GravityInTorso(model_, s.pitch_rad, s.roll_rad);
+  arms_.SetHoldPose(status_.fallen || status_.watchdog_hold, s);
+  arms_.Update(s, h, g_torso, s.time_s, &cmd->arm_torque_nm);
+  // Contact sensing and the external wrench from measured motor torques (Eq. 25).
+  contact_.Update(s);
+  wrench_.Update(s, contact_.Lambdas());
+  status_.contact = contact_.mode();
   for (int a = 0; a < kArms; ++a) {
-    ArmVector q_des = h.arm_q_rad[a];
-    arms_.ClampToRange(a, &q_des);
-    const ArmVector zero{};
-    if (status_.fallen) q_des = s.arm_q_rad[a];
-    arms_.JointPd(a, q_des, zero, s.arm_q_rad[a], s.arm_dq_rad_s[a], g_torso, &cmd->arm_torque_nm[a]);
+    status_.hand_force_n[a] = wrench_.hand_force_heading_n(a);
+    status_.hand_pos_m[a] = arms_.status(a).x_m;
+    status_.arm_alpha[a] = arms_.status(a).d_weight;
   }
+  status_.moment_ext_z_nm = wrench_.moment_ext_nm().z();
+  status_.force_ext_x_n = wrench_.force_x_ext_n();
+  // Eq. 23 with Eq. 26 (full or contact-only), saturated at the HMI's 20 N·m.
+  status_.moment_fb_nm =
+      MomentFeedback(config_.moment, WheelYawMoment(model_.body(), s.wheel_torque_nm), status_.moment_ext_z_nm);
 
   status_.x_des_m = sagittal_.x_des_m();
   status_.dx_des_m_s = sagittal_.dx_des_m_s();
@@ -184,8 +194,8 @@ void RobotController::Update(const RobotSensors& s, const HmiSample& sample, Com
   status_.theta_h_rad = h.theta_h_rad;
   status_.phi_h_rad = h.phi_h_rad;
   fb->time_s = s.time_s;
-  fb->force_x_n = SagittalFeedbackForce(config_.feedback, status_.xi_r, status_.xi_h, 0.0);
-  fb->moment_z_nm = 0.0;
+  fb->force_x_n = SagittalFeedbackForce(config_.feedback, status_.xi_r, status_.xi_h, status_.force_ext_x_n);
+  fb->moment_z_nm = status_.moment_fb_nm;
 }
 
 }  // namespace dlmsim::control

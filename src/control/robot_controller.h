@@ -7,11 +7,13 @@
 #include <array>
 #include <cstdint>
 
+#include "control/contact_state.h"
 #include "control/estimator.h"
 #include "control/feedback.h"
 #include "control/locomotion.h"
 #include "control/manipulation.h"
 #include "control/robot_model.h"
+#include "control/wrench_estimator.h"
 #include "core/types.h"
 
 namespace dlmsim::control {
@@ -23,7 +25,10 @@ struct ControllerConfig {
   Eigen::Vector2d dcm_q_diag = Eigen::Vector2d(4.0e4, 1.0e2);
   double dcm_r = 1.0;
   ArmParams arm;
+  ArmManipulationParams manipulation;
+  ContactParams contact;
   FeedbackParams feedback;
+  MomentFeedbackParams moment;        // Eq. 23, 26: K_fb, mode, limit
   double watchdog_s = 0.1;            // no fresh operator sample for longer: safe hold
   bool apply_switch_resets = true;    // Eq. 6 / Eq. 12 (off only for the bumpless ablation)
   double fall_pitch_rad = 0.8;        // beyond this the robot cannot recover: safe state
@@ -62,6 +67,14 @@ struct ControllerStatus {
   double yaw_torque_nm = 0.0;                 // τ_y, added differentially
   bool fallen = false;
   double fall_time_s = -1.0;
+  // Telemanipulation: contact state, estimated hand forces and moment (Eq. 25), feedback.
+  ContactMode contact = ContactMode::kNone;
+  std::array<Eigen::Vector3d, kArms> hand_force_n{Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};  // heading frame
+  std::array<Eigen::Vector3d, kArms> hand_pos_m{Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};    // torso frame
+  double moment_ext_z_nm = 0.0;  // M̂_zR^ext before K_fb
+  double moment_fb_nm = 0.0;     // M_zH^fb sent to the operator
+  double force_ext_x_n = 0.0;    // F_xR^ext (Eq. 4's contact term)
+  std::array<double, kArms> arm_alpha{};
   bool watchdog_hold = false;  // link silent for > watchdog_s: holding in place
   int watchdog_events = 0;
   double watchdog_hold_s = 0.0;  // total time spent holding
@@ -95,7 +108,9 @@ class RobotController {
   BaseEstimator estimator_;
   SagittalController sagittal_;
   YawController yaw_;
-  ArmController arms_;
+  ArmManipulation arms_;
+  ContactState contact_;
+  WrenchEstimator wrench_;
   ControllerStatus status_;
   std::array<SwitchEvent, kMaxSwitches> switches_{};
   int switch_count_ = 0;

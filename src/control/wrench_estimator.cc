@@ -40,6 +40,16 @@ WrenchEstimator::WrenchEstimator(const RobotModel& model, const WrenchEstimatorP
 }
 
 void WrenchEstimator::Update(const RobotSensors& s, const std::array<double, kArms>& lambda) {
+  // Without contact λ = 0 on both hands and the estimate is zero by definition (Eq. 25);
+  // skipping the kinematics then keeps the step cheap.
+  if (lambda[0] == 0.0 && lambda[1] == 0.0) {
+    moment_.setZero();
+    for (int a = 0; a < kArms; ++a) {
+      f_torso_[a].setZero();
+      f_heading_[a].setZero();
+    }
+    return;
+  }
   const Eigen::Matrix3d torso_to_heading = TorsoToHeading(model_, s.pitch_rad, s.roll_rad);
   const Eigen::Matrix3d root_to_heading = torso_to_heading * model_.root_to_torso().linear().transpose();
   const Eigen::Vector3d g_torso = torso_to_heading.transpose() * Eigen::Vector3d(0.0, 0.0, -kGravity);

@@ -116,6 +116,10 @@ Simulation::Simulation(const scenario::Scenario& s, const Paths& paths)
   cc.feedback.force_gain = s.feedback.force_gain;
   cc.feedback.contact_term = s.feedback.force_contact_term;
   cc.apply_switch_resets = s.apply_switch_resets;
+  cc.moment.k_fb = s.feedback.moment_gain;
+  cc.moment.mode =
+      s.feedback.moment_mode == "full" ? control::MomentFeedbackMode::kFull : control::MomentFeedbackMode::kContactOnly;
+  cc.moment.i_zh = hmi_.body().yaw_inertia;
   cc.watchdog_s = s.watchdog_s;
   controller_ = std::make_unique<control::RobotController>(robot_model_, cc);
 
