@@ -46,17 +46,38 @@ bool ParseDouble(const YAML::Node& n, double* out) {
   return true;
 }
 
-// Validates UTF-8 and finds the first tab used for indentation; returns "" when clean.
+// Validates UTF-8, finds the first tab used for indentation and bounds the flow nesting
+// depth (yaml-cpp recurses per level: a file of 500 000 '[' would take seconds or the stack);
+// returns "" when clean.
 std::string CheckText(const std::string& text) {
+  constexpr int kMaxDepth = 64;
   int line = 1;
   bool at_line_start = true;
+  int depth = 0;
+  char quote = 0;
+  bool comment = false;
   for (std::size_t i = 0; i < text.size();) {
     const unsigned char c = static_cast<unsigned char>(text[i]);
     if (c == '\n') {
       ++line;
       at_line_start = true;
+      comment = false;
+      if (quote == '\'') quote = 0;  // an apostrophe in a plain scalar ends with its line
       ++i;
       continue;
+    }
+    if (!comment) {
+      if (quote) {
+        if (c == static_cast<unsigned char>(quote)) quote = 0;
+      } else if (c == '"' || c == '\'') {
+        quote = static_cast<char>(c);
+      } else if (c == '#') {
+        comment = true;
+      } else if (c == '[' || c == '{') {
+        if (++depth > kMaxDepth) return std::to_string(line) + ": nesting deeper than 64 levels";
+      } else if ((c == ']' || c == '}') && depth > 0) {
+        --depth;
+      }
     }
     if (c == '\t' && at_line_start) return std::to_string(line) + ": tab in indentation (YAML indents with spaces)";
     if (c != ' ') at_line_start = false;
