@@ -4,5 +4,5 @@ target_compile_definitions(dlmsim_app PRIVATE DLMSIM_SOURCE_DIR="${PROJECT_SOURC
   DLMSIM_VERSION="${PROJECT_VERSION}")
 
 add_executable(dlmsim main.cc)
-target_link_libraries(dlmsim PRIVATE dlmsim_app CLI11::CLI11)
+target_link_libraries(dlmsim PRIVATE dlmsim_app dlmsim_batch CLI11::CLI11)
 set_target_properties(dlmsim PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

@@ -8,6 +8,7 @@
 #include <CLI/CLI.hpp>
 
 #include "app/commands.h"
+#include "batch/batch_command.h"
 #include "core/error.h"
 
 namespace {
@@ -47,6 +48,25 @@ int main(int argc, char** argv) {
   gains_cmd->add_option("--set", gains.overrides, "Override a scenario key")->take_all()->allow_extra_args(false);
   gains_cmd->add_flag("--json", gains.json, "Print as JSON");
 
+  dlmsim::batch::BatchOptions batch;
+  auto* batch_cmd = app.add_subcommand("batch", "Run many scenarios or a sweep, each in its own worker process");
+  batch_cmd->add_option("scenarios", batch.inputs, "Scenario files and batch files (YAML with runs:/grid:/scenarios:)");
+  batch_cmd->add_option("--jobs,-j", batch.jobs, "Worker processes at once (default: available CPUs)");
+  batch_cmd->add_option("--shard", batch.shard, "Run the i-th of N round-robin slices of the run list (i/N, 0-based)");
+  batch_cmd->add_option("--out", batch.out_dir, "Output directory (default results/batch-<name>-<UTC>/)");
+  batch_cmd->add_flag("--resume", batch.resume, "Skip runs whose summary.json is complete; run the rest");
+  batch_cmd->add_option("--junit", batch.junit, "Write JUnit XML, one testcase per run");
+  batch_cmd->add_option("--set", batch.overrides, "Override a scenario key in every run: key=value")
+      ->take_all()
+      ->allow_extra_args(false);
+  batch_cmd->add_option("--timeout-s", batch.timeout_s, "Per-run wall timeout (default: batch file's, else 900 s)");
+  batch_cmd->add_flag("--list", batch.list, "Print the run list (ids and overrides) and exit");
+  dlmsim::batch::MergeOptions merge;
+  auto* merge_cmd = batch_cmd->add_subcommand("merge", "Merge shard outputs into one set of aggregates");
+  merge_cmd->add_option("dirs", merge.dirs, "Shard output directories")->required();
+  merge_cmd->add_option("--out", merge.out_dir, "Output directory for the merged aggregates")->required();
+  merge_cmd->add_option("--junit", merge.junit, "Write JUnit XML, one testcase per run");
+
   std::vector<std::string> files;
   auto* validate_cmd = app.add_subcommand("validate", "Check scenario files without running them");
   validate_cmd->add_option("files", files, "Files to check")->required();
@@ -60,6 +80,11 @@ int main(int argc, char** argv) {
   try {
     if (*run_cmd) return dlmsim::app::RunCommand(run);
     if (*gains_cmd) return dlmsim::app::GainsCommand(gains);
+    if (*merge_cmd) {
+      if (!batch.inputs.empty()) throw dlmsim::InputError("batch merge: scenarios given before 'merge'");
+      return dlmsim::batch::MergeCommand(merge);
+    }
+    if (*batch_cmd) return dlmsim::batch::BatchCommand(batch);
     if (*validate_cmd) return dlmsim::app::ValidateCommand(files);
   } catch (const dlmsim::InputError& e) {
     std::cerr << "dlmsim: " << e.what() << "\n";
