@@ -108,6 +108,11 @@ Simulation::Simulation(const scenario::Scenario& s, const Paths& paths)
   if (std::abs(dt_s_ - 0.001) > 1e-12) throw InputError("scene: physics step must be 1 ms");
   log_every_ = static_cast<int>(std::lround(1.0 / (200.0 * dt_s_)));
   scenario::SetUpWorld(s, plant_.get(), &world_);
+  if (s.debug_nconmax > 0) {
+    // Shrinking the contact buffer below the scene's need (the arena was sized for more) is
+    // how a test provokes MuJoCo's contact-overflow warning.
+    plant_->mutable_model()->nconmax = std::min(plant_->model()->nconmax, s.debug_nconmax);
+  }
 
   control::ControllerConfig cc = control::DefaultControllerConfig(robot_model_);
   cc.dt_s = dt_s_;
@@ -176,6 +181,11 @@ void Simulation::Step() {
   const bool pushing = push.t_s >= 0.0 && t >= push.t_s && t < push.t_s + push.duration_s;
   for (int i = 0; i < 3; ++i) d->xfrc_applied[6 * torso + i] = pushing ? push.force_n[i] : 0.0;
 
+  // Test hooks (scenario debug.*): a kick that makes the state run away.
+  if (scenario_.debug_kick_at_s >= 0.0 && t >= scenario_.debug_kick_at_s && !kicked_) {
+    kicked_ = true;
+    d->qvel[plant_->index().root_qvel + 4] += scenario_.debug_kick_rad_s;
+  }
   plant_->Step(command_);
   plant_->ReadSensors(&sensors_);
   ++step_;
@@ -188,6 +198,27 @@ void Simulation::Step() {
   common_.Observe(v, dt_s_);
   if (step_ % log_every_ == 0) Record();
   if (step_ % state_every_ == 0) RecordState();
+}
+
+const char* Simulation::CheckHealth() const {
+  // Divergence and simulator trouble end the run as an error (exit 3), never a silent result:
+  // MuJoCo's bad-number warnings, full contact or constraint buffers (contacts were dropped),
+  // a non-finite state, or a runaway speed no physical motion of this robot reaches.
+  const mjModel* m = plant_->model();
+  const mjData* d = plant_->data();
+  if (d->warning[mjWARN_BADQACC].number > 0) return "MuJoCo reported a bad acceleration (mjWARN_BADQACC)";
+  if (d->warning[mjWARN_BADQVEL].number > 0) return "MuJoCo reported a bad velocity (mjWARN_BADQVEL)";
+  if (d->warning[mjWARN_BADQPOS].number > 0) return "MuJoCo reported a bad position (mjWARN_BADQPOS)";
+  if (d->warning[mjWARN_CONTACTFULL].number > 0) return "contact buffer full (mjWARN_CONTACTFULL): contacts were lost";
+  if (d->warning[mjWARN_CNSTRFULL].number > 0) return "constraint buffer full (mjWARN_CNSTRFULL)";
+  for (int i = 0; i < m->nv; ++i) {
+    if (!std::isfinite(d->qvel[i])) return "non-finite velocity";
+    if (std::abs(d->qvel[i]) > scenario_.runaway_qvel) return "runaway: a joint speed beyond the physical bound";
+  }
+  for (int i = 0; i < m->nq; ++i) {
+    if (!std::isfinite(d->qpos[i])) return "non-finite position";
+  }
+  return nullptr;
 }
 
 pilot::Observation Simulation::ObserveWorld() const {
@@ -276,20 +307,18 @@ void Simulation::Record() {
 RunResult Simulation::Run() {
   RunResult r;
   const long steps = std::lround(scenario_.duration_s / dt_s_);
-  const mjData* d = plant_->data();
   for (long i = 0; i < steps; ++i) {
     Step();
-    // Divergence: MuJoCo's own bad-state warnings or a non-finite state end the run.
-    if (d->warning[mjWARN_BADQACC].number > 0 || d->warning[mjWARN_BADQVEL].number > 0 ||
-        d->warning[mjWARN_BADQPOS].number > 0 || !std::isfinite(d->qvel[0])) {
-      char buf[160];
-      std::snprintf(buf, sizeof(buf), "simulation diverged at t = %.3f s (MuJoCo reported a bad state)", d->time);
+    if (const char* why = CheckHealth()) {
+      char buf[200];
+      // The loop's own clock: on a bad state MuJoCo resets mjData (and its time) itself.
+      std::snprintf(buf, sizeof(buf), "simulation stopped at t = %.3f s: %s", static_cast<double>(step_) * dt_s_, why);
       r.error = true;
       r.error_reason = buf;
       break;
     }
   }
-  r.sim_time_s = d->time;
+  r.sim_time_s = static_cast<double>(step_) * dt_s_;
   grader_->Finish(*controller_, &r.report);
   common_.Finish(*controller_, &r.report);
   r.verdict = scenario::Decide(scenario_, r.report);

@@ -76,6 +76,9 @@ class Simulation {
   void Record();
   void RecordState();
   pilot::Observation ObserveWorld() const;
+  // The reason the run cannot go on, or nullptr when the state is healthy.
+  const char* CheckHealth() const;
+  bool kicked_ = false;
 
   scenario::Scenario scenario_;
   // The HMI model is loaded before the scene so that the scene is MuJoCo's "last loaded
