@@ -14,6 +14,8 @@
 #include "control/robot_controller.h"
 #include "core/error.h"
 #include "core/output.h"
+#include "pilot/scripted.h"
+#include "pilot/trace.h"
 #include "scenario/scenario.h"
 #include "sim/simulation.h"
 
@@ -82,14 +84,26 @@ std::string DefaultScenarioPath() { return std::string(DLMSIM_SOURCE_DIR) + "/sc
 int RunCommand(const RunOptions& o) {
   const auto wall_start = std::chrono::steady_clock::now();
   const std::string path = o.scenario.empty() ? DefaultScenarioPath() : o.scenario;
-  const scenario::Scenario s = scenario::LoadScenario(path, o.overrides);
+  std::vector<std::string> overrides = o.overrides;
+  if (!o.pilot.empty()) {
+    // --pilot names a file from where the command runs.
+    overrides.push_back("pilot=" + std::filesystem::absolute(o.pilot).lexically_normal().string());
+  }
+  const scenario::Scenario s = scenario::LoadScenario(path, overrides);
   const std::string name = scenario::ScenarioName(s);
   const std::string out_dir =
       o.out_dir.empty() ? std::string(DLMSIM_SOURCE_DIR) + "/results/" + name + "-" + UtcStamp() : o.out_dir;
   EnsureWritableDir(out_dir);  // before the simulation starts: fail fast on a bad output
 
   const sim::Paths paths = sim::DefaultPaths();
-  sim::Simulation simulation(s, paths);
+  if (!o.record_trace.empty()) {
+    EnsureWritableDir(std::filesystem::path(o.record_trace).parent_path().empty()
+                          ? std::string(".")
+                          : std::filesystem::path(o.record_trace).parent_path().string());
+  }
+  sim::SimOptions sim_options;
+  sim_options.record_trace = !o.record_trace.empty();
+  sim::Simulation simulation(s, paths, sim_options);
   if (!o.save_model.empty()) {
     char err[512] = "";
     const std::string tmp = o.save_model + ".tmp";
@@ -139,12 +153,14 @@ int RunCommand(const RunOptions& o) {
   j["sim_time_s"] = r.sim_time_s;
   j["wall_time_s"] = wall_s;
   j["seed"] = s.seed;
-  j["overrides"] = o.overrides;
+  j["overrides"] = overrides;
+  j["pilot"] = s.pilot;
   j["versions"] = {{"dlmsim", DLMSIM_VERSION}, {"mujoco", mj_versionString()}};
   j["model_hash"] = ModelHash({paths.model_dir + "/satyrr.xml", paths.model_dir + "/scene_" + s.scene + ".xml",
                                paths.model_dir + "/hmi.xml", paths.urdf});
 
   WriteFileAtomic(out_dir + "/log.csv", simulation.log().ToCsv());
+  if (!o.record_trace.empty()) pilot::WriteTraceFile(o.record_trace, simulation.recorded_trace());
   WriteFileAtomic(out_dir + "/states.bin", simulation.state_log().Serialize());
   {
     // The exact compiled model of the run, so `dlmsim render` replays states against it.
@@ -207,11 +223,25 @@ int GainsCommand(const GainsOptions& o) {
 }
 
 int ValidateCommand(const std::vector<std::string>& files) {
+  // A trace is a .csv; a YAML file with `phases:` is a pilot; any other YAML a scenario.
   int bad = 0;
   for (const auto& f : files) {
     try {
-      scenario::LoadScenario(f, {});
-      std::cout << f << ": ok\n";
+      std::string kind;
+      if (std::filesystem::path(f).extension() == ".csv") {
+        const pilot::Trace t = pilot::ReadTraceFile(f);
+        kind = "trace, " + std::to_string(t.samples.size()) + " samples";
+      } else {
+        const YAML::Node root = LoadYamlFile(f, "YAML");
+        if (root["phases"]) {
+          const pilot::PilotSpec p = pilot::LoadPilotFile(f);
+          kind = "pilot, " + std::to_string(p.phases.size()) + " phases";
+        } else {
+          scenario::LoadScenario(f, {});
+          kind = "scenario";
+        }
+      }
+      std::cout << f << ": ok (" << kind << ")\n";
     } catch (const InputError& e) {
       std::cerr << "dlmsim: " << e.what() << "\n";
       ++bad;

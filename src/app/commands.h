@@ -12,6 +12,8 @@ struct RunOptions {
   std::string out_dir;   // empty: results/<scenario>-<UTC timestamp>/
   std::vector<std::string> overrides;
   std::string save_model;
+  std::string pilot;         // --pilot: a pilot file or a recorded trace (overrides the scenario's)
+  std::string record_trace;  // --record-trace: write the HMI samples sent over the link
   bool quiet = false;
 };
 

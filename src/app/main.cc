@@ -41,6 +41,8 @@ int main(int argc, char** argv) {
       ->allow_extra_args(false);
   run_cmd->add_option("--save-model", run.save_model, "Write the compiled MJCF of the run (for mujoco-simulate)");
   run_cmd->add_flag("--quiet", run.quiet, "Do not print the verdict table");
+  run_cmd->add_option("--pilot", run.pilot, "Pilot file or recorded trace (.csv) to use instead of the scenario's");
+  run_cmd->add_option("--record-trace", run.record_trace, "Record the HMI samples sent over the link as a trace CSV");
 
   dlmsim::app::GainsOptions gains;
   auto* gains_cmd = app.add_subcommand("gains", "Print the linearised model and the designed LQR gains");
@@ -68,7 +70,7 @@ int main(int argc, char** argv) {
   merge_cmd->add_option("--junit", merge.junit, "Write JUnit XML, one testcase per run");
 
   std::vector<std::string> files;
-  auto* validate_cmd = app.add_subcommand("validate", "Check scenario files without running them");
+  auto* validate_cmd = app.add_subcommand("validate", "Check scenario, pilot and trace files without running them");
   validate_cmd->add_option("files", files, "Files to check")->required();
 
   try {

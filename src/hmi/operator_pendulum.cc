@@ -68,6 +68,11 @@ void OperatorPendulum::Step(double ankle_torque_nm, double yaw_moment_nm, const 
   mj_step(model_.get(), d);
 }
 
+void OperatorPendulum::Present(const HapticFeedback& feedback) {
+  applied_force_n_ = control::Saturate(feedback.force_x_n, limits_.force_n);
+  applied_moment_nm_ = control::Saturate(feedback.moment_z_nm, limits_.moment_nm);
+}
+
 void OperatorPendulum::Measure(HmiSample* out) const {
   const mjData* d = data_.get();
   out->time_s = d->time;

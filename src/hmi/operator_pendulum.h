@@ -32,6 +32,9 @@ class OperatorPendulum {
 
   // Applies the pilot's efforts and the (saturated) haptic feedback, steps 1 ms.
   void Step(double ankle_torque_nm, double yaw_moment_nm, const HapticFeedback& feedback);
+  // Saturates and holds the feedback as the HMI would apply it, without stepping the body
+  // (a replayed trace: the operator's motion comes from the recording).
+  void Present(const HapticFeedback& feedback);
   // Measured operator state; arm angles and triggers are filled by the caller (the pilot).
   void Measure(HmiSample* out) const;
   void SetState(double theta_rad, double phi_rad);

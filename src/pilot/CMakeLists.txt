@@ -1,2 +1,2 @@
-add_library(dlmsim_pilot STATIC pilot.cc settings.cc scripted.cc behaviours.cc)
+add_library(dlmsim_pilot STATIC pilot.cc settings.cc scripted.cc behaviours.cc trace.cc)
 target_link_libraries(dlmsim_pilot PUBLIC dlmsim_core)

@@ -95,13 +95,21 @@ std::string Log::ToCsv() const {
   return out;
 }
 
-Simulation::Simulation(const scenario::Scenario& s, const Paths& paths)
+namespace {
+
+bool IsTrace(const std::string& pilot) { return pilot.size() > 4 && pilot.compare(pilot.size() - 4, 4, ".csv") == 0; }
+
+}  // namespace
+
+Simulation::Simulation(const scenario::Scenario& s, const Paths& paths, const SimOptions& options)
     : scenario_(s),
       hmi_(paths.model_dir + "/hmi.xml", hmi::HmiLimits{}),
       robot_model_(control::RobotModel::FromUrdfFile(paths.urdf)),
       plant_(std::make_unique<plant::Plant>(LoadScene(s, paths), paths.model_dir + "/scene_" + s.scene + ".xml")),
       link_(ToLinkSettings(s.link), s.seed, plant_->model()->opt.timestep),
-      pilot_(pilot::MakePilot(s.pilot, s.operator_settings, s.seed)),
+      pilot_(IsTrace(s.pilot) ? nullptr : pilot::MakePilot(s.pilot, s.operator_settings, s.seed)),
+      replay_(IsTrace(s.pilot) ? std::make_unique<pilot::TraceReplay>(pilot::ReadTraceFile(s.pilot)) : nullptr),
+      options_(options),
       grader_(scenario::MakeGrader(s)),
       common_(s.grading) {
   dt_s_ = plant_->model()->opt.timestep;
@@ -131,10 +139,11 @@ Simulation::Simulation(const scenario::Scenario& s, const Paths& paths)
   plant_->ReadSensors(&sensors_);
   controller_->Reset(sensors_);
   const auto& body = hmi_.body();
-  balance_ = std::make_unique<pilot::BalanceStrategy>(pilot_->balance(), body.mass_kg, body.com_height_m,
-                                                      body.pitch_inertia_ankle, body.yaw_inertia);
+  balance_ = std::make_unique<pilot::BalanceStrategy>(pilot_ ? pilot_->balance() : pilot::BalanceParams{}, body.mass_kg,
+                                                      body.com_height_m, body.pitch_inertia_ankle, body.yaw_inertia);
   // What the pilot sees is `reaction_delay_s` old: a ring of world snapshots, one per step.
-  delay_steps_ = std::lround(pilot_->reaction_delay_s() / dt_s_);
+  delay_steps_ = pilot_ ? std::lround(pilot_->reaction_delay_s() / dt_s_) : 0;
+  if (options_.record_trace) recorded_.reserve(static_cast<std::size_t>(s.duration_s * 200.0) + 2);
   seen_.assign(static_cast<std::size_t>(delay_steps_) + 1, ObserveWorld());
   const std::size_t rows = static_cast<std::size_t>(s.duration_s * 200.0) + 2;
   log_.Reserve(rows);
@@ -145,27 +154,40 @@ Simulation::Simulation(const scenario::Scenario& s, const Paths& paths)
 
 void Simulation::Step() {
   const double t = plant_->time_s();
-  // Operator side: what the HMI measures, what the pilot intends, how the body moves.
-  hmi_.Measure(&operator_sample_);
-  const HapticFeedback& felt = link_.downlink().Receive(t);
-  seen_[static_cast<std::size_t>(step_ % static_cast<long>(seen_.size()))] = ObserveWorld();
-  pilot::Observation obs = seen_[static_cast<std::size_t>((step_ + 1) % static_cast<long>(seen_.size()))];
-  obs.time_s = t;  // the pilot acts now, on what it saw reaction_delay_s ago
-  obs.self = operator_sample_;
-  obs.haptic_force_n = hmi_.applied_force_n();
-  obs.haptic_moment_nm = hmi_.applied_moment_nm();
-  pilot_->Act(obs, &intent_);
-  operator_sample_.arm_q_rad = intent_.arm_q_rad;
-  operator_sample_.u_s = intent_.u_s;
-  operator_sample_.u_y = intent_.u_y;
-  operator_sample_.u_a = intent_.u_a;
-  const pilot::OperatorEfforts efforts = balance_->Step(operator_sample_, intent_, dt_s_);
-  hmi_.Step(efforts.ankle_torque_nm, efforts.yaw_moment_nm, felt);
+  // Operator side: what the HMI measures, what the pilot intends, how the body moves — or,
+  // replaying a recorded trace, the operator's HMI states at their timestamps.
+  if (replay_) {
+    replay_->Sample(t, &operator_sample_);
+    hmi_.Present(link_.downlink().Receive(t));
+  } else {
+    hmi_.Measure(&operator_sample_);
+    const HapticFeedback& felt = link_.downlink().Receive(t);
+    seen_[static_cast<std::size_t>(step_ % static_cast<long>(seen_.size()))] = ObserveWorld();
+    pilot::Observation obs = seen_[static_cast<std::size_t>((step_ + 1) % static_cast<long>(seen_.size()))];
+    obs.time_s = t;  // the pilot acts now, on what it saw reaction_delay_s ago
+    obs.self = operator_sample_;
+    obs.haptic_force_n = hmi_.applied_force_n();
+    obs.haptic_moment_nm = hmi_.applied_moment_nm();
+    pilot_->Act(obs, &intent_);
+    operator_sample_.arm_q_rad = intent_.arm_q_rad;
+    operator_sample_.u_s = intent_.u_s;
+    operator_sample_.u_y = intent_.u_y;
+    operator_sample_.u_a = intent_.u_a;
+    const pilot::OperatorEfforts efforts = balance_->Step(operator_sample_, intent_, dt_s_);
+    hmi_.Step(efforts.ankle_torque_nm, efforts.yaw_moment_nm, felt);
+  }
 
   // The link samples both directions at 200 Hz.
   if (link_.IsSampleTick(step_)) {
     operator_sample_.seq = ++uplink_seq_;
+    operator_sample_.time_s = t;
     link_.uplink().Send(operator_sample_, t);
+    if (options_.record_trace && recorded_.size() < recorded_.capacity()) {
+      HmiSample rec = operator_sample_;
+      // The pitch stop is soft in MuJoCo: keep recorded angles within the HMI's range.
+      rec.theta_h_rad = std::clamp(rec.theta_h_rad, -pilot::kTraceMaxThetaH, pilot::kTraceMaxThetaH);
+      recorded_.push_back(rec);
+    }
     feedback_out_.seq = ++downlink_seq_;
     link_.downlink().Send(feedback_out_, t);
   }

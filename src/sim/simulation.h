@@ -14,6 +14,7 @@
 #include "hmi/operator_pendulum.h"
 #include "pilot/pilot.h"
 #include "pilot/scripted.h"
+#include "pilot/trace.h"
 #include "plant/plant.h"
 #include "scenario/grader.h"
 #include "scenario/scenario.h"
@@ -53,9 +54,13 @@ struct RunResult {
   std::vector<control::SwitchEvent> switches;
 };
 
+struct SimOptions {
+  bool record_trace = false;  // keep the HMI samples sent over the link (trace CSV)
+};
+
 class Simulation {
  public:
-  Simulation(const scenario::Scenario& s, const Paths& paths);
+  Simulation(const scenario::Scenario& s, const Paths& paths, const SimOptions& options = {});
 
   // Runs to the scenario's duration. Fills the log as it goes.
   RunResult Run();
@@ -69,7 +74,10 @@ class Simulation {
   const control::RobotController& controller() const { return *controller_; }
   const control::RobotModel& robot_model() const { return robot_model_; }
   const hmi::OperatorPendulum& hmi() const { return hmi_; }
-  const pilot::ScriptedPilot& pilot() const { return *pilot_; }
+  const pilot::ScriptedPilot* pilot() const { return pilot_.get(); }
+  // The HMI samples that went over the link (with --record-trace), one per 200 Hz tick.
+  const std::vector<HmiSample>& recorded_trace() const { return recorded_; }
+  bool replaying() const { return replay_ != nullptr; }
   double time_s() const { return plant_->time_s(); }
 
  private:
@@ -89,7 +97,10 @@ class Simulation {
   scenario::WorldIndex world_;
   std::unique_ptr<control::RobotController> controller_;
   hmi::Link link_;
-  std::unique_ptr<pilot::ScriptedPilot> pilot_;
+  std::unique_ptr<pilot::ScriptedPilot> pilot_;  // null when a trace is replayed
+  std::unique_ptr<pilot::TraceReplay> replay_;   // the operator from a recorded trace
+  SimOptions options_;
+  std::vector<HmiSample> recorded_;
   std::vector<pilot::Observation> seen_;  // world snapshots for the reaction delay
   long delay_steps_ = 0;
   std::unique_ptr<pilot::BalanceStrategy> balance_;

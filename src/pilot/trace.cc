@@ -1,0 +1,412 @@
+#include "pilot/trace.h"
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <system_error>
+
+#include "core/error.h"
+#include "core/output.h"
+
+namespace dlmsim::pilot {
+namespace {
+
+constexpr int kColT = 0, kColThetaH = 1, kColDthetaH = 2, kColPhiH = 3, kColDphiH = 4, kColMzH = 5;
+constexpr int kColArm0 = 6;  // ql0..ql3, qr0..qr3
+constexpr int kColUs = 14, kColUy = 15, kColUa = 16;
+
+std::string HeaderHint() { return " (the header must be exactly: " + std::string(kTraceHeader) + ")"; }
+
+// A token as a message shows it: control bytes escaped and long tokens cut (on a UTF-8
+// boundary), so the message stays one readable line.
+std::string Shown(std::string_view s) {
+  constexpr std::size_t kMax = 40;
+  std::size_t n = s.size();
+  if (n > kMax) {
+    n = kMax;
+    while (n > 0 && (static_cast<unsigned char>(s[n]) & 0xC0) == 0x80) --n;
+  }
+  std::string out;
+  for (std::size_t i = 0; i < n; ++i) {
+    const unsigned char c = static_cast<unsigned char>(s[i]);
+    if (c < 0x20 || c == 0x7F) {
+      char buf[8];
+      std::snprintf(buf, sizeof(buf), "\\x%02X", c);
+      out += buf;
+    } else {
+      out += static_cast<char>(c);
+    }
+  }
+  if (n < s.size()) out += "...";
+  return out;
+}
+
+// Built by appending: GCC 12's -Wrestrict misfires on "literal" + std::string temporaries.
+std::string Quoted(std::string_view s) {
+  std::string q(1, '\'');
+  q += Shown(s);
+  q += '\'';
+  return q;
+}
+
+// Shortest text that reads back as the same double.
+std::string Exact(double v) {
+  char buf[32];
+  const auto r = std::to_chars(buf, buf + sizeof(buf), v);
+  return std::string(buf, r.ptr);
+}
+
+std::string Rounded(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof(buf), "%.5g", v);
+  return buf;
+}
+
+std::string ColumnName(std::size_t index) {
+  if (index < kTraceColumns.size()) return std::string(kTraceColumns[index]);
+  std::string name = std::to_string(index + 1);
+  name.insert(0, 1, '#');
+  name += " (after u_a)";
+  return name;
+}
+
+[[noreturn]] void Fail(const std::string& source, std::size_t line, std::string_view column, const std::string& what) {
+  throw InputError(source + ":" + std::to_string(line) + ": column " + std::string(column) + ": " + what);
+}
+
+// Throws at the first NUL byte or invalid UTF-8 sequence (overlong forms, surrogates and
+// code points beyond U+10FFFF included), naming its line and the column it falls in.
+void CheckBytes(std::string_view text, const std::string& source) {
+  const auto fail = [&](std::size_t at, const std::string& what) {
+    const std::size_t line_start = text.rfind('\n', at == 0 ? 0 : at - 1);
+    const std::size_t from = (line_start == std::string_view::npos || at == 0) ? 0 : line_start + 1;
+    const auto line = 1 + std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(from), '\n');
+    const auto commas = std::count(text.begin() + static_cast<std::ptrdiff_t>(from),
+                                   text.begin() + static_cast<std::ptrdiff_t>(at), ',');
+    Fail(source, static_cast<std::size_t>(line), ColumnName(static_cast<std::size_t>(commas)), what);
+  };
+  for (std::size_t i = 0; i < text.size();) {
+    const unsigned char c = static_cast<unsigned char>(text[i]);
+    if (c == 0) fail(i, "NUL byte (not a text file)");
+    if (c < 0x80) {
+      ++i;
+      continue;
+    }
+    int extra = 0;
+    if ((c & 0xE0) == 0xC0 && c >= 0xC2) {
+      extra = 1;
+    } else if ((c & 0xF0) == 0xE0) {
+      extra = 2;
+    } else if ((c & 0xF8) == 0xF0 && c <= 0xF4) {
+      extra = 3;
+    } else {
+      fail(i, "not valid UTF-8");
+    }
+    for (int k = 1; k <= extra; ++k) {
+      if (i + k >= text.size() || (static_cast<unsigned char>(text[i + k]) & 0xC0) != 0x80) fail(i, "not valid UTF-8");
+    }
+    if (extra >= 2) {
+      const unsigned char c1 = static_cast<unsigned char>(text[i + 1]);
+      if ((c == 0xE0 && c1 < 0xA0) || (c == 0xED && c1 > 0x9F) || (c == 0xF0 && c1 < 0x90) ||
+          (c == 0xF4 && c1 > 0x8F)) {
+        fail(i, "not valid UTF-8");
+      }
+    }
+    i += 1 + extra;
+  }
+}
+
+// Yields lines without their LF (and a CR before it); no empty line after a final LF.
+class Lines {
+ public:
+  explicit Lines(std::string_view text) : text_(text) {}
+  bool Next(std::string_view* line) {
+    if (pos_ >= text_.size()) return false;
+    std::size_t end = text_.find('\n', pos_);
+    if (end == std::string_view::npos) end = text_.size();
+    *line = text_.substr(pos_, end - pos_);
+    if (!line->empty() && line->back() == '\r') line->remove_suffix(1);
+    pos_ = end + 1;
+    ++number_;
+    return true;
+  }
+  std::size_t number() const { return number_; }  // 1-based number of the line last returned
+
+ private:
+  std::string_view text_;
+  std::size_t pos_ = 0;
+  std::size_t number_ = 0;
+};
+
+// Names the first column that makes the header differ from kTraceHeader.
+void CheckHeader(std::string_view header, const std::string& source) {
+  if (header == kTraceHeader) return;
+  std::vector<std::string_view> f;
+  for (std::size_t pos = 0;;) {
+    const std::size_t comma = header.find(',', pos);
+    f.push_back(header.substr(pos, comma == std::string_view::npos ? std::string_view::npos : comma - pos));
+    if (comma == std::string_view::npos) break;
+    pos = comma + 1;
+  }
+  const auto in_header = [&](std::string_view name) { return std::find(f.begin(), f.end(), name) != f.end(); };
+  const auto is_column = [](std::string_view name) {
+    return std::find(kTraceColumns.begin(), kTraceColumns.end(), name) != kTraceColumns.end();
+  };
+  const std::size_t n = kTraceColumns.size();
+  for (std::size_t i = 0; i < std::max(f.size(), n); ++i) {
+    if (i < f.size() && i < n && f[i] == kTraceColumns[i]) continue;
+    const std::string shown = f.size() > i ? Quoted(f[i]) : "";
+    const std::string name = f.size() > i && !f[i].empty() ? Shown(f[i]) : ColumnName(i);
+    if (i >= n) {
+      Fail(source, 1, name, "extra column " + std::to_string(i + 1) + " " + shown + "; a trace has 17" + HeaderHint());
+    }
+    if (i >= f.size()) Fail(source, 1, kTraceColumns[i], "missing from the header" + HeaderHint());
+    if (std::find(f.begin(), f.begin() + static_cast<std::ptrdiff_t>(i), f[i]) !=
+        f.begin() + static_cast<std::ptrdiff_t>(i)) {
+      Fail(source, 1, name, "appears twice in the header" + HeaderHint());
+    }
+    if (!in_header(kTraceColumns[i])) {
+      const std::string found = is_column(f[i]) ? "" : " (found " + shown + " in its place)";
+      Fail(source, 1, kTraceColumns[i], "missing from the header" + found + HeaderHint());
+    }
+    if (!is_column(f[i])) {
+      Fail(source, 1, name, "not a trace column (extra column " + std::to_string(i + 1) + ")" + HeaderHint());
+    }
+    Fail(source, 1, kTraceColumns[i],
+         "out of order (the header has " + shown + " at position " + std::to_string(i + 1) + ")" + HeaderHint());
+  }
+}
+
+// The whole field must be one finite double in from_chars' syntax (which has no leading
+// spaces or '+', and is locale-independent).
+double ParseNumber(std::string_view field, const std::string& source, std::size_t line, int column) {
+  const std::string_view name = kTraceColumns[static_cast<std::size_t>(column)];
+  if (field.empty()) Fail(source, line, name, "expected a number, got an empty field");
+  double v = 0.0;
+  const auto [end, ec] = std::from_chars(field.data(), field.data() + field.size(), v);
+  if (ec == std::errc::result_out_of_range) {
+    Fail(source, line, name, "expected a finite number, got " + Shown(field) + " (outside the range of a double)");
+  }
+  if (ec != std::errc() || end != field.data() + field.size()) {
+    Fail(source, line, name, "expected a number, got " + Quoted(field));
+  }
+  if (!std::isfinite(v)) Fail(source, line, name, "expected a finite number, got " + Shown(field));
+  return v;
+}
+
+void CheckAngle(double v, double limit, std::string_view field, const std::string& source, std::size_t line,
+                int column) {
+  if (std::fabs(v) > limit) {
+    Fail(source, line, kTraceColumns[static_cast<std::size_t>(column)],
+         "expected an angle within ±" + Rounded(limit) + " rad, got " + Shown(field));
+  }
+}
+
+Mode ParseTrigger(double v, std::string_view field, const std::string& source, std::size_t line, int column) {
+  if (v != 0.0 && v != 1.0) {
+    Fail(source, line, kTraceColumns[static_cast<std::size_t>(column)], "expected 0 (P) or 1 (D), got " + Shown(field));
+  }
+  return v == 1.0 ? Mode::kD : Mode::kP;
+}
+
+void AppendNumber(std::string* out, double v) {
+  char buf[32];
+  // Same text as printf("%.17g") in the C locale, whatever the process locale is.
+  const auto r = std::to_chars(buf, buf + sizeof(buf), v, std::chars_format::general, 17);
+  out->append(buf, r.ptr);
+}
+
+}  // namespace
+
+Trace ParseTrace(const std::string& text, const std::string& source) {
+  if (text.size() > kMaxTraceBytes) {
+    throw InputError(source + ": trace is " + std::to_string(text.size()) +
+                     " bytes; trace files are limited to 64 MiB");
+  }
+  const std::string empty_hint = " (expected the header '" + std::string(kTraceHeader) + "' and at least one row)";
+  if (text.starts_with("\xEF\xBB\xBF")) {
+    Fail(source, 1, "t", "the file starts with a UTF-8 byte-order mark; save it without one" + HeaderHint());
+  }
+  CheckBytes(text, source);
+
+  Lines lines(text);
+  std::string_view line;
+  if (!lines.Next(&line)) Fail(source, 1, "t", "empty file" + empty_hint);
+  if (line.empty()) {
+    std::string_view rest;
+    while (lines.Next(&rest)) {
+      if (!rest.empty()) Fail(source, 1, "t", "line 1 is blank; it must be the header" + HeaderHint());
+    }
+    Fail(source, 1, "t", "empty file" + empty_hint);
+  }
+  CheckHeader(line, source);
+
+  Trace trace;
+  trace.source = source;
+  trace.samples.reserve(static_cast<std::size_t>(std::count(text.begin(), text.end(), '\n')));
+  std::size_t first_blank = 0;  // line number of a blank line seen after the header
+  while (lines.Next(&line)) {
+    const std::size_t n = lines.number();
+    if (line.empty()) {
+      if (first_blank == 0) first_blank = n;
+      continue;
+    }
+    // Blank lines may only end the file.
+    if (first_blank != 0) Fail(source, first_blank, "t", "blank line inside the trace (rows must be contiguous)");
+
+    std::array<std::string_view, kTraceColumnCount> field;
+    std::size_t count = 0;
+    for (std::size_t pos = 0;;) {
+      const std::size_t comma = line.find(',', pos);
+      if (count < field.size()) {
+        field[count] = line.substr(pos, comma == std::string_view::npos ? std::string_view::npos : comma - pos);
+      }
+      ++count;
+      if (comma == std::string_view::npos) break;
+      pos = comma + 1;
+    }
+    if (count != field.size()) {
+      const std::string fields_text = "the row has " + std::to_string(count) + " fields, a trace row has 17";
+      if (count < field.size()) Fail(source, n, kTraceColumns[count], "missing (" + fields_text + ")");
+      Fail(source, n, "u_a", fields_text + " (extra fields after u_a)");
+    }
+
+    std::array<double, kTraceColumnCount> v;
+    for (int c = 0; c < kTraceColumnCount; ++c) {
+      const std::string_view f = field[static_cast<std::size_t>(c)];
+      v[static_cast<std::size_t>(c)] = ParseNumber(f, source, n, c);
+      const double x = v[static_cast<std::size_t>(c)];
+      if (c == kColT) {
+        if (x < 0.0) Fail(source, n, "t", "expected a time >= 0 s, got " + Shown(f));
+        if (!trace.samples.empty() && !(x > trace.samples.back().time_s)) {
+          Fail(source, n, "t",
+               "expected t > " + Exact(trace.samples.back().time_s) +
+                   " (the previous row's; t is strictly increasing), got " + Shown(f));
+        }
+      } else if (c == kColThetaH) {
+        CheckAngle(x, kTraceMaxThetaH, f, source, n, c);
+      } else if (c == kColPhiH) {
+        CheckAngle(x, kTraceMaxPhiH, f, source, n, c);
+      } else if (c >= kColArm0 && c < kColUs) {
+        CheckAngle(x, kTraceMaxArmQ, f, source, n, c);
+      }
+    }
+
+    HmiSample s;
+    s.time_s = v[kColT];
+    s.theta_h_rad = v[kColThetaH];
+    s.dtheta_h_rad_s = v[kColDthetaH];
+    s.phi_h_rad = v[kColPhiH];
+    s.dphi_h_rad_s = v[kColDphiH];
+    s.mz_h_nm = v[kColMzH];
+    for (int arm = 0; arm < kArms; ++arm) {
+      for (int j = 0; j < kArmJoints; ++j) {
+        s.arm_q_rad[static_cast<std::size_t>(arm)][static_cast<std::size_t>(j)] =
+            v[static_cast<std::size_t>(kColArm0 + arm * kArmJoints + j)];
+      }
+    }
+    s.u_s = ParseTrigger(v[kColUs], field[kColUs], source, n, kColUs);
+    s.u_y = ParseTrigger(v[kColUy], field[kColUy], source, n, kColUy);
+    s.u_a = ParseTrigger(v[kColUa], field[kColUa], source, n, kColUa);
+    s.seq = static_cast<std::uint32_t>(trace.samples.size() + 1);
+    trace.samples.push_back(s);
+  }
+  if (trace.samples.empty()) {
+    Fail(source, 2, "t", "no data rows after the header (a trace needs at least one HMI sample)");
+  }
+  return trace;
+}
+
+Trace ReadTraceFile(const std::string& path) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  const fs::file_status st = fs::status(path, ec);
+  if (st.type() == fs::file_type::not_found) throw InputError(path + ": cannot open trace file (no such file)");
+  if (!ec && !fs::is_regular_file(st)) throw InputError(path + ": not a regular file (expected a trace CSV file)");
+  const std::uintmax_t size = fs::file_size(path, ec);
+  if (ec) throw InputError(path + ": cannot open trace file (" + ec.message() + ")");
+  // Checked before reading so a huge file costs nothing.
+  if (size > kMaxTraceBytes) {
+    throw InputError(path + ": file is " + std::to_string(size) + " bytes; trace files are limited to 64 MiB");
+  }
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path + ": cannot open trace file");
+  std::string text(static_cast<std::size_t>(size), '\0');
+  in.read(text.data(), static_cast<std::streamsize>(size));
+  if (in.gcount() != static_cast<std::streamsize>(size)) throw InputError(path + ": cannot read trace file");
+  return ParseTrace(text, path);
+}
+
+std::string FormatTrace(const std::vector<HmiSample>& samples) {
+  std::string out(kTraceHeader);
+  out += '\n';
+  out.reserve(out.size() + samples.size() * 200);
+  for (const HmiSample& s : samples) {
+    for (double v : {s.time_s, s.theta_h_rad, s.dtheta_h_rad_s, s.phi_h_rad, s.dphi_h_rad_s, s.mz_h_nm}) {
+      AppendNumber(&out, v);
+      out += ',';
+    }
+    for (const auto& arm : s.arm_q_rad) {
+      for (double q : arm) {
+        AppendNumber(&out, q);
+        out += ',';
+      }
+    }
+    out += s.u_s == Mode::kD ? '1' : '0';
+    out += ',';
+    out += s.u_y == Mode::kD ? '1' : '0';
+    out += ',';
+    out += s.u_a == Mode::kD ? '1' : '0';
+    out += '\n';
+  }
+  return out;
+}
+
+void WriteTraceFile(const std::string& path, const std::vector<HmiSample>& samples) {
+  WriteFileAtomic(path, FormatTrace(samples));
+}
+
+TraceReplay::TraceReplay(const Trace& trace) : rows_(trace.samples) {
+  const std::string name = trace.source.empty() ? "trace" : trace.source;
+  if (rows_.empty()) throw InputError(name + ": trace has no rows to replay");
+  times_.reserve(rows_.size());
+  for (std::size_t i = 0; i < rows_.size(); ++i) {
+    const double t = rows_[i].time_s;
+    if (!std::isfinite(t) || (i > 0 && !(t > times_.back()))) {
+      throw InputError(name + ": row " + std::to_string(i + 1) +
+                       ": column t: expected finite, strictly increasing times, got " + Exact(t));
+    }
+    times_.push_back(t);
+  }
+}
+
+void TraceReplay::Sample(double t_s, HmiSample* out) const {
+  // k: the latest row with t_k <= t; 0 before the first row (and for NaN, which compares false).
+  std::size_t k = 0;
+  if (t_s >= times_.front()) {
+    k = static_cast<std::size_t>(std::upper_bound(times_.begin(), times_.end(), t_s) - times_.begin()) - 1;
+  }
+  const HmiSample& a = rows_[k];
+  *out = a;  // triggers (and everything, when held) come from row k
+  out->time_s = t_s;
+  out->seq = static_cast<std::uint32_t>(k + 1);
+  if (k + 1 >= rows_.size() || !(t_s > times_[k])) return;  // held, or exactly at a row
+
+  const HmiSample& b = rows_[k + 1];
+  const double w = (t_s - times_[k]) / (times_[k + 1] - times_[k]);
+  out->theta_h_rad = std::lerp(a.theta_h_rad, b.theta_h_rad, w);
+  out->dtheta_h_rad_s = std::lerp(a.dtheta_h_rad_s, b.dtheta_h_rad_s, w);
+  out->phi_h_rad = std::lerp(a.phi_h_rad, b.phi_h_rad, w);
+  out->dphi_h_rad_s = std::lerp(a.dphi_h_rad_s, b.dphi_h_rad_s, w);
+  out->mz_h_nm = std::lerp(a.mz_h_nm, b.mz_h_nm, w);
+  for (std::size_t arm = 0; arm < a.arm_q_rad.size(); ++arm) {
+    for (std::size_t j = 0; j < a.arm_q_rad[arm].size(); ++j) {
+      out->arm_q_rad[arm][j] = std::lerp(a.arm_q_rad[arm][j], b.arm_q_rad[arm][j], w);
+    }
+  }
+}
+
+}  // namespace dlmsim::pilot

@@ -1,0 +1,534 @@
+// Operator traces: exact round trips, every class of bad trace named by file, line and
+// column, and replay semantics (interpolation, trigger steps, holds, seq).
+#include "pilot/trace.h"
+
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <new>
+#include <random>
+#include <sstream>
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include "core/error.h"
+#include "test_paths.h"
+
+// Counts heap allocations so the test can show TraceReplay::Sample makes none. GCC pairs
+// its built-in knowledge of ::operator new with the free() below and warns; they match.
+namespace {
+std::atomic<long> g_allocations{0};
+}  // namespace
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
+void* operator new(std::size_t n) {
+  g_allocations.fetch_add(1, std::memory_order_relaxed);
+  if (void* p = std::malloc(n == 0 ? 1 : n)) return p;
+  throw std::bad_alloc();
+}
+void operator delete(void* p) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+#pragma GCC diagnostic pop
+
+namespace dlmsim::pilot {
+namespace {
+
+using ::testing::HasSubstr;
+
+std::uint64_t Bits(double v) {
+  std::uint64_t b;
+  std::memcpy(&b, &v, sizeof(b));
+  return b;
+}
+
+void ExpectBitIdentical(const HmiSample& a, const HmiSample& b) {
+  EXPECT_EQ(Bits(a.time_s), Bits(b.time_s));
+  EXPECT_EQ(Bits(a.theta_h_rad), Bits(b.theta_h_rad));
+  EXPECT_EQ(Bits(a.dtheta_h_rad_s), Bits(b.dtheta_h_rad_s));
+  EXPECT_EQ(Bits(a.phi_h_rad), Bits(b.phi_h_rad));
+  EXPECT_EQ(Bits(a.dphi_h_rad_s), Bits(b.dphi_h_rad_s));
+  EXPECT_EQ(Bits(a.mz_h_nm), Bits(b.mz_h_nm));
+  for (int arm = 0; arm < kArms; ++arm) {
+    for (int j = 0; j < kArmJoints; ++j) EXPECT_EQ(Bits(a.arm_q_rad[arm][j]), Bits(b.arm_q_rad[arm][j]));
+  }
+  EXPECT_EQ(a.u_s, b.u_s);
+  EXPECT_EQ(a.u_y, b.u_y);
+  EXPECT_EQ(a.u_a, b.u_a);
+}
+
+// Random but valid samples at `rate_hz`, with awkward doubles mixed in.
+std::vector<HmiSample> RandomSamples(int rows, double rate_hz, std::uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  std::vector<HmiSample> out(static_cast<std::size_t>(rows));
+  for (int i = 0; i < rows; ++i) {
+    HmiSample& s = out[static_cast<std::size_t>(i)];
+    s.time_s = i / rate_hz;
+    s.theta_h_rad = kTraceMaxThetaH * unit(rng);
+    s.dtheta_h_rad_s = 3.0 * unit(rng);
+    s.phi_h_rad = std::numbers::pi / 3.0 * unit(rng);
+    s.dphi_h_rad_s = 5.0 * unit(rng);
+    s.mz_h_nm = 40.0 * unit(rng);
+    for (auto& arm : s.arm_q_rad) {
+      for (double& q : arm) q = std::numbers::pi * unit(rng);
+    }
+    s.u_s = rng() % 2 ? Mode::kD : Mode::kP;
+    s.u_y = rng() % 2 ? Mode::kD : Mode::kP;
+    s.u_a = rng() % 2 ? Mode::kD : Mode::kP;
+  }
+  return out;
+}
+
+class TraceTest : public ::testing::Test {
+ protected:
+  std::string Dir() {
+    const std::string dir = ::testing::TempDir() + "/trace_test";
+    std::filesystem::create_directories(dir);
+    return dir;
+  }
+  std::string Write(const std::string& text) {
+    const std::string path = Dir() + "/t" + std::to_string(n_++) + ".csv";
+    std::ofstream(path, std::ios::binary) << text;
+    return path;
+  }
+  // The InputError message for `text` parsed as "x.csv".
+  std::string Error(const std::string& text) {
+    try {
+      ParseTrace(text, "x.csv");
+    } catch (const InputError& e) {
+      const std::string what = e.what();
+      EXPECT_EQ(what.find('\n'), std::string::npos) << "not one line: " << what;
+      return what;
+    }
+    ADD_FAILURE() << "expected an InputError for:\n" << text;
+    return "";
+  }
+  int n_ = 0;
+};
+
+// A valid three-row trace (lines 2–4); Good(c, tok) puts `tok` into column c of line 3.
+std::vector<std::string> GoodRow(int i) {
+  std::vector<std::string> f = {std::to_string(0.005 * i), "0.1", "0", "-0.2", "0", "1.5"};
+  for (int j = 0; j < 8; ++j) f.push_back("0.25");
+  f.insert(f.end(), {"0", "1", "0"});
+  return f;
+}
+std::string Join(const std::vector<std::string>& f) {
+  std::string s;
+  for (std::size_t i = 0; i < f.size(); ++i) s += (i ? "," : "") + f[i];
+  return s;
+}
+std::string Good(int column = -1, const std::string& token = "") {
+  std::string text = std::string(kTraceHeader) + "\n";
+  for (int i = 0; i < 3; ++i) {
+    std::vector<std::string> f = GoodRow(i);
+    if (i == 1 && column >= 0) f[static_cast<std::size_t>(column)] = token;
+    text += Join(f) + "\n";
+  }
+  return text;
+}
+std::string ParseTraceError(const std::string& source, const std::string& text) {
+  try {
+    ParseTrace(text, source);
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "(no error)";
+}
+int Col(std::string_view name) {
+  for (int c = 0; c < kTraceColumnCount; ++c) {
+    if (kTraceColumns[static_cast<std::size_t>(c)] == name) return c;
+  }
+  ADD_FAILURE() << "no column " << name;
+  return 0;
+}
+
+TEST_F(TraceTest, RoundTripIsBitIdentical) {
+  std::vector<HmiSample> in = RandomSamples(500, 200.0, 7);
+  // Doubles that a naive format would not bring back exactly.
+  in[1].dtheta_h_rad_s = -0.0;
+  in[2].dtheta_h_rad_s = std::numeric_limits<double>::denorm_min();
+  in[3].mz_h_nm = 1e300;
+  in[4].mz_h_nm = -std::numeric_limits<double>::min();
+  in[5].phi_h_rad = kTraceMaxPhiH;
+  in[6].theta_h_rad = -kTraceMaxThetaH;
+  in[7].arm_q_rad[1][3] = std::numbers::pi;
+  in[8].dphi_h_rad_s = 0.1 + 0.2;
+  in[9].time_s = std::nextafter(in[10].time_s, 0.0);
+
+  const Trace parsed = ParseTrace(FormatTrace(in), "mem");
+  ASSERT_EQ(parsed.samples.size(), in.size());
+  EXPECT_EQ(parsed.source, "mem");
+  for (std::size_t i = 0; i < in.size(); ++i) {
+    ExpectBitIdentical(in[i], parsed.samples[i]);
+    EXPECT_EQ(parsed.samples[i].seq, i + 1);
+  }
+
+  const std::string path = Dir() + "/roundtrip.csv";
+  WriteTraceFile(path, in);
+  const Trace read = ReadTraceFile(path);
+  ASSERT_EQ(read.samples.size(), in.size());
+  EXPECT_EQ(read.source, path);
+  for (std::size_t i = 0; i < in.size(); ++i) ExpectBitIdentical(in[i], read.samples[i]);
+  EXPECT_EQ(FormatTrace(read.samples), FormatTrace(in));  // and the text is stable
+}
+
+TEST_F(TraceTest, FormatIsTheDocumentedCsv) {
+  HmiSample s;
+  s.time_s = 0.005;
+  s.theta_h_rad = 0.1;
+  s.u_y = Mode::kD;
+  const std::string text = FormatTrace({s});
+  EXPECT_EQ(text,
+            std::string(kTraceHeader) + "\n0.0050000000000000001,0.10000000000000001,0,0,0,0,0,0,0,0,0,0,0,0,0,1,0\n");
+  char buf[64];
+  std::snprintf(buf, sizeof(buf), "%.17g", 0.005);
+  EXPECT_THAT(text, HasSubstr(buf));
+}
+
+TEST_F(TraceTest, AcceptsLineEndingVariants) {
+  const std::string lf = Good();
+  std::string crlf;
+  for (char c : lf) crlf += c == '\n' ? std::string("\r\n") : std::string(1, c);
+  const std::string no_final = lf.substr(0, lf.size() - 1);
+  for (const std::string& text : {lf, crlf, no_final, lf + "\n", crlf + "\r\n", lf + "\n\n"}) {
+    const Trace t = ParseTrace(text, "x.csv");
+    ASSERT_EQ(t.samples.size(), 3u);
+    EXPECT_DOUBLE_EQ(t.samples[2].time_s, 0.01);
+    EXPECT_EQ(t.samples[1].u_y, Mode::kD);
+    EXPECT_DOUBLE_EQ(t.samples[1].arm_q_rad[1][3], 0.25);
+  }
+  EXPECT_EQ(ParseTrace(Good(Col("u_s"), "1.0"), "x.csv").samples[1].u_s, Mode::kD);  // a number equal to 1
+}
+
+TEST_F(TraceTest, HeaderMustBeExact) {
+  const std::string rows = "0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0\n";
+  const auto header_with = [](const std::string& from, const std::string& to) {
+    std::string h(kTraceHeader);
+    h.replace(h.find(from), from.size(), to);
+    return h + "\n";
+  };
+  struct Case {
+    std::string header, column, what;
+  };
+  const std::vector<Case> cases = {
+      {header_with(",phi_h,", ","), "column phi_h: ", "missing from the header"},
+      {std::string(kTraceHeader) + ",extra\n", "column extra: ", "extra column 18"},
+      {std::string(kTraceHeader) + ",\n", "column #18", "extra column 18"},
+      {header_with(",mz_h,", ",mz_h,foo,"), "column foo: ", "not a trace column"},
+      {header_with("theta_h,", "theta,"), "column theta_h: ", "found 'theta' in its place"},
+      {header_with(",dtheta_h,", ", dtheta_h,"), "column dtheta_h: ", "found ' dtheta_h'"},
+      {header_with(",ql1,", ",ql0,"), "column ql0: ", "appears twice"},
+      {header_with("u_s,u_y", "u_y,u_s"), "column u_s: ", "out of order"},
+      {header_with(",u_a", ""), "column u_a: ", "missing from the header"},
+      {"T,theta_h\n", "column t: ", "missing from the header"},
+      {"\xEF\xBB\xBF" + std::string(kTraceHeader) + "\n", "column t: ", "byte-order mark"},
+      {"\n" + std::string(kTraceHeader) + "\n", "column t: ", "line 1 is blank"},
+  };
+  for (const Case& c : cases) {
+    const std::string e = Error(c.header + rows);
+    EXPECT_THAT(e, HasSubstr("x.csv:1: ")) << c.header;
+    EXPECT_THAT(e, HasSubstr(c.column)) << c.header;
+    EXPECT_THAT(e, HasSubstr(c.what)) << c.header;
+    EXPECT_THAT(e, HasSubstr(std::string(kTraceHeader))) << "the message shows the expected header";
+  }
+}
+
+TEST_F(TraceTest, BadRowsNameLineAndColumn) {
+  struct Case {
+    std::string column, token, what;
+  };
+  const std::vector<Case> cases = {
+      {"theta_h", "abc", "expected a number, got 'abc'"},
+      {"dtheta_h", "1.0x", "expected a number, got '1.0x'"},
+      {"dtheta_h", " 1", "expected a number"},
+      {"dphi_h", "+1", "expected a number"},
+      {"mz_h", "", "got an empty field"},
+      {"mz_h", "0x10", "expected a number"},
+      {"mz_h", "nan", "expected a finite number, got nan"},
+      {"dphi_h", "inf", "expected a finite number"},
+      {"dtheta_h", "-Infinity", "expected a finite number"},
+      {"mz_h", "1e999", "outside the range of a double"},
+      {"qr0", "NaN", "expected a finite number"},
+      {"t", "0", "expected t > 0 (the previous row's; t is strictly increasing), got 0"},
+      {"t", "-0", "expected t > 0 (the previous row's"},
+      {"phi_h", "1.5", "expected an angle within ±1.0472 rad, got 1.5"},
+      {"phi_h", "-1.0473", "expected an angle within ±1.0472 rad"},
+      {"theta_h", "0.61", "expected an angle within ±0.6 rad, got 0.61"},
+      {"ql2", "3.2", "expected an angle within ±3.1416 rad, got 3.2"},
+      {"qr3", "-3.1416", "expected an angle within ±3.1416 rad"},
+      {"u_s", "0.5", "expected 0 (P) or 1 (D), got 0.5"},
+      {"u_y", "2", "expected 0 (P) or 1 (D), got 2"},
+      {"u_a", "-1", "expected 0 (P) or 1 (D)"},
+      {"ql1", "\xFF", "not valid UTF-8"},
+      {"ql1", "\xC0\xAF", "not valid UTF-8"},      // overlong '/'
+      {"ql3", "\xED\xA0\x80", "not valid UTF-8"},  // a UTF-16 surrogate
+      {"phi_h", std::string("0\0", 2), "NUL byte"},
+      {"mz_h", "1\r5", "expected a number, got '1\\x0D5'"},  // control bytes shown escaped
+  };
+  for (const Case& c : cases) {
+    const std::string e = Error(Good(Col(c.column), c.token));
+    EXPECT_THAT(e, HasSubstr("x.csv:3: column " + c.column + ": ")) << c.column << " = " << c.token;
+    EXPECT_THAT(e, HasSubstr(c.what)) << c.column << " = " << c.token;
+  }
+  // The design's own example, verbatim.
+  EXPECT_EQ(ParseTraceError("pilots/traces/x.csv", Good(Col("phi_h"), "1.5")),
+            "pilots/traces/x.csv:3: column phi_h: expected an angle within ±1.0472 rad, got 1.5");
+}
+
+TEST_F(TraceTest, BadRowShapesAndFileLevelErrors) {
+  const std::string h = std::string(kTraceHeader) + "\n";
+  const std::string row = Join(GoodRow(0)) + "\n";
+  const std::string row1 = Join(GoodRow(1)) + "\n";
+  std::vector<std::string> short_row = GoodRow(1);
+  short_row.pop_back();
+  std::vector<std::string> long_row = GoodRow(1);
+  long_row.push_back("0");
+  std::vector<std::string> negative = GoodRow(0);
+  negative[0] = "-0.001";
+  std::vector<std::string> backwards = GoodRow(0);
+  backwards[0] = "0.001";
+  const std::string huge_token(100, '9');
+
+  struct Case {
+    std::string text, where, what;
+  };
+  const std::vector<Case> cases = {
+      {"", "x.csv:1: column t: ", "empty file"},
+      {"\n", "x.csv:1: column t: ", "empty file"},
+      {"\r\n\r\n", "x.csv:1: column t: ", "empty file"},
+      {h, "x.csv:2: column t: ", "no data rows"},
+      {h + "\n", "x.csv:2: column t: ", "no data rows"},
+      {std::string(kTraceHeader), "x.csv:2: column t: ", "no data rows"},
+      {h + row + Join(short_row) + "\n", "x.csv:3: column u_a: ", "missing (the row has 16 fields"},
+      {h + row + "0.005\n", "x.csv:3: column theta_h: ", "the row has 1 fields"},
+      {h + row + Join(long_row) + "\n", "x.csv:3: column u_a: ", "the row has 18 fields"},
+      {h + row + Join(GoodRow(1)) + ",\n", "x.csv:3: column u_a: ", "extra fields after u_a"},
+      {h + row + "\n" + row1, "x.csv:3: column t: ", "blank line inside the trace"},
+      {h + row + row1 + Join(backwards) + "\n",
+       "x.csv:4: column t: ", "expected t > 0.005 (the previous row's; t is strictly increasing), got 0.001"},
+      {h + Join(negative) + "\n", "x.csv:2: column t: ", "expected a time >= 0 s, got -0.001"},
+      {h + row + "0.005,0,0,0,0," + huge_token + "x,0,0,0,0,0,0,0,0,0,0,0\n", "x.csv:3: column mz_h: ", "..."},
+      {h + "\xFF" + row, "x.csv:2: column t: ", "not valid UTF-8"},
+      {h + row + std::string(Join(GoodRow(1))).replace(0, 1, std::string(1, '\0')), "x.csv:3: column t: ", "NUL byte"},
+  };
+  for (const Case& c : cases) {
+    const std::string e = Error(c.text);
+    EXPECT_THAT(e, HasSubstr(c.where)) << c.text;
+    EXPECT_THAT(e, HasSubstr(c.what)) << c.text;
+  }
+  EXPECT_LT(Error(cases[13].text).size(), 200u) << "long tokens are cut in messages";
+
+  // Over 64 MiB: refused as a whole (there is no line to blame), by size, before reading.
+  const std::string big = Dir() + "/big.csv";
+  { std::ofstream(big, std::ios::binary) << h; }
+  std::filesystem::resize_file(big, kMaxTraceBytes + 1);  // sparse: costs no disk
+  try {
+    ReadTraceFile(big);
+    ADD_FAILURE() << "expected an InputError";
+  } catch (const InputError& e) {
+    EXPECT_THAT(e.what(), HasSubstr(big + ": file is 67108865 bytes"));
+    EXPECT_THAT(e.what(), HasSubstr("limited to 64 MiB"));
+  }
+  std::filesystem::remove(big);
+  EXPECT_THAT(Error(std::string(kMaxTraceBytes + 1, ' ')), HasSubstr("x.csv: trace is 67108865 bytes"));
+
+  const std::string missing = Dir() + "/missing.csv";
+  EXPECT_THROW(
+      {
+        try {
+          ReadTraceFile(missing);
+        } catch (const InputError& e) {
+          EXPECT_THAT(e.what(), HasSubstr(missing + ": cannot open trace file"));
+          throw;
+        }
+      },
+      InputError);
+  EXPECT_THROW(
+      {
+        try {
+          ReadTraceFile(Dir());
+        } catch (const InputError& e) {
+          EXPECT_THAT(e.what(), HasSubstr("not a regular file"));
+          throw;
+        }
+      },
+      InputError);
+  // A file's errors carry its path and line like the in-memory ones.
+  const std::string path = Write(Good(Col("phi_h"), "1.5"));
+  try {
+    ReadTraceFile(path);
+    ADD_FAILURE() << "expected an InputError";
+  } catch (const InputError& e) {
+    EXPECT_THAT(e.what(), HasSubstr(path + ":3: column phi_h: "));
+  }
+}
+
+TEST_F(TraceTest, LimitsMatchTheHmiModel) {
+  std::ifstream in(dlmsim::testing::SourceDir() + "/models/hmi.xml");
+  ASSERT_TRUE(in) << "models/hmi.xml";
+  std::stringstream ss;
+  ss << in.rdbuf();
+  const std::string xml = ss.str();
+  const auto upper = [&](const std::string& joint) {
+    const std::size_t at = xml.find("name=\"" + joint + "\"");
+    EXPECT_NE(at, std::string::npos) << joint;
+    const std::size_t r = xml.find("range=\"", at);
+    std::istringstream range(xml.substr(r + 7, xml.find('"', r + 7) - r - 7));
+    double lo = 0, hi = 0;
+    range >> lo >> hi;
+    EXPECT_DOUBLE_EQ(lo, -hi) << joint;
+    return hi;
+  };
+  EXPECT_DOUBLE_EQ(kTraceMaxThetaH, upper("hmi_pitch"));
+  EXPECT_NEAR(kTraceMaxPhiH, upper("hmi_yaw"), 2e-9);
+  EXPECT_GE(kTraceMaxPhiH, upper("hmi_yaw"));
+}
+
+// Rows at t = 1, 2, 4 with distinct values and triggers P, D, P (u_s) / D, D, P (u_a).
+Trace ReplayTrace() {
+  Trace t;
+  t.source = "r.csv";
+  const double times[] = {1.0, 2.0, 4.0};
+  for (int i = 0; i < 3; ++i) {
+    HmiSample s;
+    s.time_s = times[i];
+    s.theta_h_rad = 0.1 * i;
+    s.dtheta_h_rad_s = -1.0 * i;
+    s.phi_h_rad = 0.3 - 0.2 * i;
+    s.dphi_h_rad_s = 2.0 * i;
+    s.mz_h_nm = 10.0 * i;
+    for (int arm = 0; arm < kArms; ++arm) {
+      for (int j = 0; j < kArmJoints; ++j) s.arm_q_rad[arm][j] = 0.01 * (arm * 4 + j) * (i + 1);
+    }
+    s.u_s = i == 1 ? Mode::kD : Mode::kP;
+    s.u_y = Mode::kP;
+    s.u_a = i < 2 ? Mode::kD : Mode::kP;
+    t.samples.push_back(s);
+  }
+  return t;
+}
+
+TEST_F(TraceTest, ReplayInterpolatesBetweenRows) {
+  const Trace trace = ReplayTrace();
+  const TraceReplay replay(trace);
+  EXPECT_EQ(replay.end_time_s(), 4.0);
+  EXPECT_EQ(replay.start_time_s(), 1.0);
+  HmiSample s;
+  replay.Sample(1.5, &s);  // mid-point of rows 0 and 1
+  EXPECT_DOUBLE_EQ(s.time_s, 1.5);
+  EXPECT_DOUBLE_EQ(s.theta_h_rad, 0.05);
+  EXPECT_DOUBLE_EQ(s.dtheta_h_rad_s, -0.5);
+  EXPECT_DOUBLE_EQ(s.phi_h_rad, 0.2);
+  EXPECT_DOUBLE_EQ(s.dphi_h_rad_s, 1.0);
+  EXPECT_DOUBLE_EQ(s.mz_h_nm, 5.0);
+  EXPECT_DOUBLE_EQ(s.arm_q_rad[1][2], 0.06 * 1.5);
+  replay.Sample(3.0, &s);  // mid-point of rows 1 and 2 (rows 2 s apart)
+  EXPECT_DOUBLE_EQ(s.theta_h_rad, 0.15);
+  EXPECT_DOUBLE_EQ(s.mz_h_nm, 15.0);
+  EXPECT_DOUBLE_EQ(s.arm_q_rad[0][3], 0.03 * 2.5);
+  replay.Sample(2.5, &s);  // a quarter of the way
+  EXPECT_DOUBLE_EQ(s.mz_h_nm, 12.5);
+  EXPECT_DOUBLE_EQ(s.phi_h_rad, 0.05);
+
+  // At a row's time the row comes back exactly.
+  for (std::size_t i = 0; i < 3; ++i) {
+    replay.Sample(trace.samples[i].time_s, &s);
+    ExpectBitIdentical(s, trace.samples[i]);
+    EXPECT_EQ(s.seq, i + 1);
+  }
+}
+
+TEST_F(TraceTest, ReplayHoldsBeforeAndAfter) {
+  const Trace trace = ReplayTrace();
+  const TraceReplay replay(trace);
+  HmiSample s;
+  for (double t : {-5.0, 0.0, 0.999, std::nan("")}) {
+    replay.Sample(t, &s);
+    HmiSample want = trace.samples[0];
+    want.time_s = s.time_s;
+    ExpectBitIdentical(s, want);
+    EXPECT_EQ(s.seq, 1u);
+  }
+  for (double t : {4.0, 4.001, 100.0}) {
+    replay.Sample(t, &s);
+    HmiSample want = trace.samples[2];
+    want.time_s = t;
+    ExpectBitIdentical(s, want);
+    EXPECT_EQ(s.seq, 3u);
+  }
+}
+
+TEST_F(TraceTest, ReplayTriggersStepAtRowTimes) {
+  const TraceReplay replay(ReplayTrace());
+  HmiSample s;
+  replay.Sample(std::nextafter(2.0, 0.0), &s);
+  EXPECT_EQ(s.u_s, Mode::kP);
+  EXPECT_EQ(s.seq, 1u);
+  replay.Sample(2.0, &s);
+  EXPECT_EQ(s.u_s, Mode::kD);
+  EXPECT_EQ(s.seq, 2u);
+  replay.Sample(std::nextafter(4.0, 0.0), &s);
+  EXPECT_EQ(s.u_s, Mode::kD);
+  EXPECT_EQ(s.u_a, Mode::kD);
+  EXPECT_EQ(s.seq, 2u);
+  EXPECT_NEAR(s.mz_h_nm, 20.0, 1e-12);  // the continuous fields are nearly at row 2 already
+  replay.Sample(4.0, &s);
+  EXPECT_EQ(s.u_s, Mode::kP);
+  EXPECT_EQ(s.u_a, Mode::kP);
+  EXPECT_EQ(s.seq, 3u);
+}
+
+TEST_F(TraceTest, ReplayDependsOnlyOnTimeAndDoesNotAllocate) {
+  const Trace trace = ParseTrace(FormatTrace(RandomSamples(2001, 200.0, 3)), "mem");
+  const TraceReplay replay(trace);
+  // 1 kHz forwards, then backwards and jumping: each t gives what it gave the first time.
+  std::vector<HmiSample> forward(10001);
+  const long before = g_allocations.load();
+  for (int i = 0; i <= 10000; ++i) replay.Sample(i * 0.001, &forward[static_cast<std::size_t>(i)]);
+  const long after = g_allocations.load();
+  EXPECT_EQ(after, before) << "Sample allocated";
+  for (int i : {10000, 5000, 4999, 17, 9999, 0, 3333}) {
+    HmiSample s;
+    replay.Sample(i * 0.001, &s);
+    ExpectBitIdentical(s, forward[static_cast<std::size_t>(i)]);
+    EXPECT_EQ(s.seq, forward[static_cast<std::size_t>(i)].seq);
+  }
+  // seq steps by one per 200 Hz row when sampled at 1 kHz.
+  for (int i = 1; i <= 10000; ++i) {
+    const auto d = forward[static_cast<std::size_t>(i)].seq - forward[static_cast<std::size_t>(i - 1)].seq;
+    ASSERT_LE(d, 1u) << i;
+  }
+  EXPECT_EQ(forward.back().seq, 2001u);
+}
+
+TEST_F(TraceTest, ReplayRejectsUnusableTraces) {
+  EXPECT_THROW({ TraceReplay empty(Trace{{}, "e.csv"}); }, InputError);
+  Trace t = ReplayTrace();
+  t.samples[2].time_s = 2.0;
+  try {
+    TraceReplay replay(t);
+    ADD_FAILURE() << "expected an InputError";
+  } catch (const InputError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("r.csv: row 3: column t"));
+  }
+}
+
+TEST_F(TraceTest, TenSecondsAt200HzParsesQuickly) {
+  const std::string text = FormatTrace(RandomSamples(2001, 200.0, 11));
+  const auto t0 = std::chrono::steady_clock::now();
+  const Trace trace = ParseTrace(text, "mem");
+  const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  EXPECT_EQ(trace.samples.size(), 2001u);
+  EXPECT_LT(ms, 100.0);
+  RecordProperty("parse_ms", std::to_string(ms));
+}
+
+}  // namespace
+}  // namespace dlmsim::pilot

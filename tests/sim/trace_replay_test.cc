@@ -1,0 +1,129 @@
+// A trace recorded from a scripted run replays to the same verdict and the same robot
+// trajectory; bad traces are input errors naming the row and column.
+#include <sys/wait.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include "pilot/trace.h"
+#include "scenario/scenario.h"
+#include "sim/simulation.h"
+#include "test_paths.h"
+
+namespace dlmsim::sim {
+namespace {
+
+using ::testing::HasSubstr;
+
+std::vector<std::vector<double>> Parse(const std::string& csv, std::vector<std::string>* header) {
+  std::istringstream in(csv);
+  std::string line;
+  std::getline(in, line);
+  std::stringstream hs(line);
+  for (std::string c; std::getline(hs, c, ',');) header->push_back(c);
+  std::vector<std::vector<double>> rows;
+  while (std::getline(in, line)) {
+    std::vector<double> v;
+    std::stringstream ss(line);
+    for (std::string c; std::getline(ss, c, ',');) v.push_back(std::stod(c));
+    rows.push_back(v);
+  }
+  return rows;
+}
+
+TEST(TraceReplayTest, ARecordedRunReplaysToTheSameVerdictAndTrajectory) {
+  for (const char* name : {"turn_in_place", "dcm_push"}) {
+    const std::string scen = dlmsim::testing::SourceDir() + "/scenarios/" + name + ".yaml";
+    SimOptions rec;
+    rec.record_trace = true;
+    Simulation original(scenario::LoadScenario(scen, {}), DefaultPaths(), rec);
+    const RunResult a = original.Run();
+    const std::string trace = ::testing::TempDir() + "/" + name + "_trace.csv";
+    pilot::WriteTraceFile(trace, original.recorded_trace());
+    EXPECT_EQ(original.recorded_trace().size(), static_cast<std::size_t>(std::lround(a.sim_time_s * 200.0)));
+
+    Simulation replay(scenario::LoadScenario(scen, {"pilot=" + trace}), DefaultPaths());
+    ASSERT_TRUE(replay.replaying());
+    const RunResult b = replay.Run();
+    EXPECT_EQ(a.verdict.verdict, b.verdict.verdict) << name;
+    ASSERT_EQ(a.report.criteria.size(), b.report.criteria.size());
+    for (std::size_t i = 0; i < a.report.criteria.size(); ++i) {
+      EXPECT_EQ(a.report.criteria[i].pass, b.report.criteria[i].pass) << a.report.criteria[i].name;
+    }
+    std::vector<std::string> ha, hb;
+    const auto ra = Parse(original.log().ToCsv(), &ha), rb = Parse(replay.log().ToCsv(), &hb);
+    ASSERT_EQ(ra.size(), rb.size());
+    for (std::size_t r = 0; r < ra.size(); ++r) {
+      for (std::size_t c = 0; c < ha.size(); ++c) {
+        if (ha[c].rfind("robot_", 0) != 0 && ha[c] != "odom_x_m" && ha[c] != "box_x_m") continue;
+        ASSERT_NEAR(ra[r][c], rb[r][c], 1e-9) << name << " row " << r << " " << ha[c];
+      }
+    }
+  }
+}
+
+TEST(TraceReplayTest, TheShippedTracesReplayAndPass) {
+  for (const char* name : {"dcm_push", "velocity_tracking"}) {
+    const std::string scen = dlmsim::testing::SourceDir() + "/scenarios/" + name + ".yaml";
+    const std::string trace = dlmsim::testing::SourceDir() + "/pilots/traces/" + name + ".csv";
+    Simulation replay(scenario::LoadScenario(scen, {"pilot=" + trace}), DefaultPaths());
+    const RunResult r = replay.Run();
+    EXPECT_EQ(r.verdict.verdict, "pass") << name << ": " << r.verdict.reason;
+  }
+}
+
+int RunCli(const std::string& args) {
+  std::ostringstream c;  // (a stream: GCC 12 misreads "literal" + std::string as overlapping)
+  c << "'" << dlmsim::testing::Binary() << "' " << args << " >/dev/null 2>" << ::testing::TempDir() << "/err.txt";
+  const std::string cmd = c.str();
+  const int status = std::system(cmd.c_str());
+  return WIFEXITED(status) ? WEXITSTATUS(status) : 128;
+}
+
+std::string LastError() {
+  std::ifstream in(::testing::TempDir() + "/err.txt");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+TEST(TraceReplayTest, BadTracesExitTwoNamingRowAndColumn) {
+  const std::string dir = std::filesystem::path(::testing::TempDir() + "/bad_traces").lexically_normal().string();
+  std::filesystem::create_directories(dir);
+  const std::string header = "t,theta_h,dtheta_h,phi_h,dphi_h,mz_h,ql0,ql1,ql2,ql3,qr0,qr1,qr2,qr3,u_s,u_y,u_a\n";
+  const std::string good = "0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0\n";
+  struct Case {
+    std::string name, body, expect_line, expect_column;
+  };
+  const std::vector<Case> cases = {
+      {"nan", header + good + "0.005,nan,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0\n", ":3:", "theta_h"},
+      {"time", header + good + "0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0\n", ":3:", "column t"},
+      {"trigger", header + good + "0.005,0,0,0,0,0,0,0,0,0,0,0,0,0,2,0,0\n", ":3:", "u_s"},
+      {"range", header + good + "0.005,0,0,1.5,0,0,0,0,0,0,0,0,0,0,0,0,0\n", ":3:", "phi_h"},
+      {"missing", header + good + "0.005,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0\n", ":3:", "column u_a"},
+      {"header", "t,theta_h\n" + good, ":1:", "column"},
+  };
+  for (const auto& c : cases) {
+    const std::string path = dir + "/" + c.name + ".csv";
+    std::ofstream(path) << c.body;
+    EXPECT_EQ(RunCli("run " + dlmsim::testing::SourceDir() + "/scenarios/station_keeping.yaml --quiet --out " + dir +
+                     "/out --pilot " + path),
+              2)
+        << c.name;
+    EXPECT_THAT(LastError(), HasSubstr(path + c.expect_line)) << c.name;
+    EXPECT_THAT(LastError(), HasSubstr(c.expect_column)) << c.name;
+    EXPECT_EQ(RunCli("validate " + path), 2) << c.name;
+  }
+  const std::string empty = dir + "/empty.csv";
+  std::ofstream(empty).flush();
+  EXPECT_EQ(RunCli("validate " + empty), 2);
+}
+
+}  // namespace
+}  // namespace dlmsim::sim
