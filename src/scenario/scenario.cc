@@ -58,16 +58,7 @@ Schema ScenarioSchema(Scenario* s) {
   k.Number("safety.runaway_qvel", &s->runaway_qvel, 1.0, 1e6);
   k.Number("debug.kick_at_s", &s->debug_kick_at_s, -1.0, 3600.0);
   k.Number("debug.kick_rad_s", &s->debug_kick_rad_s, -1e9, 1e9);
-  k.Custom({"debug.nconmax", "an integer in [1, 1000]", [s](const YAML::Node& n, const std::string& where) {
-              std::int64_t v = 0;
-              try {
-                v = n.as<std::int64_t>();
-              } catch (const YAML::Exception&) {
-                throw InputError(where + ": debug.nconmax: expected an integer in [1, 1000]");
-              }
-              if (v < 1 || v > 1000) throw InputError(where + ": debug.nconmax: expected an integer in [1, 1000]");
-              s->debug_nconmax = static_cast<int>(v);
-            }});
+  k.Integer("debug.nconmax", &s->debug_nconmax, 0, 1000);
   k.Enum("expect.verdict", &s->expect.verdict, {"pass", "fail"});
   k.StringList("expect.failing", &s->expect.failing);
   return k;

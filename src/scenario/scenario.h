@@ -89,11 +89,13 @@ struct Scenario {
   double video_rate_hz = 30.0;
   bool apply_switch_resets = true;  // controller.apply_switch_resets (ablation of Eq. 6/12)
   double watchdog_s = 0.1;          // controller.watchdog_s
-  double runaway_qvel = 200.0;      // safety.runaway_qvel: |qvel| bound (rad/s or m/s)
+  // safety.runaway_qvel: |qvel| bound (rad/s or m/s). Far above anything physical here (an
+  // unloaded wheel of a fallen robot spins up to a few hundred rad/s under full torque).
+  double runaway_qvel = 2000.0;
   // Test hooks (debug.*): provoke the failures the run must detect.
   double debug_kick_at_s = -1.0;
   double debug_kick_rad_s = 0.0;
-  int debug_nconmax = 0;  // rate of the logged simulation states (states.bin)
+  std::int64_t debug_nconmax = 0;  // rate of the logged simulation states (states.bin)
 };
 
 // Declares every key of a scenario, bound to `s`.

@@ -119,7 +119,7 @@ Simulation::Simulation(const scenario::Scenario& s, const Paths& paths, const Si
   if (s.debug_nconmax > 0) {
     // Shrinking the contact buffer below the scene's need (the arena was sized for more) is
     // how a test provokes MuJoCo's contact-overflow warning.
-    plant_->mutable_model()->nconmax = std::min(plant_->model()->nconmax, s.debug_nconmax);
+    plant_->mutable_model()->nconmax = std::min(plant_->model()->nconmax, static_cast<int>(s.debug_nconmax));
   }
 
   control::ControllerConfig cc = control::DefaultControllerConfig(robot_model_);

@@ -36,7 +36,7 @@ TEST(FaultTest, AHugeKickIsABadAccelerationAtItsTime) {
 }
 
 TEST(FaultTest, ARunawaySpeedIsCaughtBeforeMujocoComplains) {
-  const RunResult r = RunWith({"debug.kick_at_s=1.5", "debug.kick_rad_s=500"});
+  const RunResult r = RunWith({"debug.kick_at_s=1.5", "debug.kick_rad_s=5000"});
   ASSERT_TRUE(r.error);
   EXPECT_THAT(r.error_reason, HasSubstr("runaway"));
   EXPECT_THAT(r.error_reason, HasSubstr("t = 1.50"));
