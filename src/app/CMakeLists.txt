@@ -6,3 +6,5 @@ target_compile_definitions(dlmsim_app PRIVATE DLMSIM_SOURCE_DIR="${PROJECT_SOURC
 add_executable(dlmsim main.cc)
 target_link_libraries(dlmsim PRIVATE dlmsim_app dlmsim_batch CLI11::CLI11)
 set_target_properties(dlmsim PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+# `dlmsim render`, `run --video/--plots` (src/render).
+target_link_libraries(dlmsim PRIVATE dlmsim_render)

@@ -10,6 +10,7 @@
 #include "app/commands.h"
 #include "batch/batch_command.h"
 #include "core/error.h"
+#include "render/video.h"
 
 namespace {
 
@@ -22,6 +23,32 @@ void MujocoError(const char* msg) {
 
 // Warnings go to stderr; the run detects bad states itself from mjData's warning counters.
 void MujocoWarning(const char* msg) { std::fprintf(stderr, "dlmsim: MuJoCo warning: %s\n", msg); }
+
+// `run --video/--plots`: the media are made afterwards from the run directory alone, so they
+// cannot change the run's results. Bad media options fail before the simulation starts.
+int RunWithMedia(dlmsim::app::RunOptions run, dlmsim::render::VideoOptions video, bool plots) {
+  const bool media = !video.out_path.empty() || plots;
+  if (!media) return dlmsim::app::RunCommand(run);
+  if (!video.out_path.empty()) dlmsim::render::CheckVideoOptions(video);
+  if (run.out_dir.empty()) {
+    run.out_dir = dlmsim::render::DefaultRunDir(
+        run.scenario.empty() ? dlmsim::app::DefaultScenarioPath() : run.scenario, run.overrides);
+  }
+  const int code = dlmsim::app::RunCommand(run);
+  try {
+    if (!video.out_path.empty()) {
+      video.run_dir = run.out_dir;
+      const dlmsim::render::VideoStats stats = dlmsim::render::RenderVideo(video);
+      if (!run.quiet) std::cout << dlmsim::render::DescribeVideo(video, stats) << "\n";
+    }
+    if (plots) dlmsim::render::RunPlots(run.out_dir);
+  } catch (const std::exception& e) {
+    // A run that already failed at run time keeps its exit 3; the media error is still shown.
+    if (code != dlmsim::kExitRuntime) throw;
+    std::cerr << "dlmsim: " << e.what() << "\n";
+  }
+  return code;
+}
 
 }  // namespace
 
@@ -43,12 +70,32 @@ int main(int argc, char** argv) {
   run_cmd->add_flag("--quiet", run.quiet, "Do not print the verdict table");
   run_cmd->add_option("--pilot", run.pilot, "Pilot file or recorded trace (.csv) to use instead of the scenario's");
   run_cmd->add_option("--record-trace", run.record_trace, "Record the HMI samples sent over the link as a trace CSV");
+  dlmsim::render::VideoOptions run_video;
+  bool run_plots = false;
+  run_cmd->add_option("--video", run_video.out_path, "When the run ends, render it to FILE.mp4 (as `dlmsim render`)");
+  run_cmd->add_option("--video-camera", run_video.camera, "Camera for --video: follow (default), overview, top");
+  run_cmd->add_option("--video-size", run_video.size, "Frame size for --video, WxH (default: the scene's 1280x720)");
+  run_cmd->add_option("--video-preset", run_video.preset, "quality (MSAA, shadows, reflections; default) or preview");
+  run_cmd->add_flag("--plots", run_plots, "When the run ends, write RUN_DIR/plots/*.png with tools/plot");
+
+  dlmsim::render::VideoOptions render;
+  auto* render_cmd = app.add_subcommand("render", "Render a finished run from its logged states to an H.264 MP4");
+  render_cmd->add_option("run_dir", render.run_dir, "Run directory (holds states.bin and model.xml)")->required();
+  render_cmd->add_option("--out", render.out_path, "Output video, FILE.mp4")->required();
+  render_cmd->add_option("--camera", render.camera, "follow (default: tracks base_link), overview or top");
+  render_cmd->add_option("--size", render.size, "Frame size WxH, even (default: the scene's offscreen size, 1280x720)");
+  render_cmd->add_option("--fps", render.fps, "Frames per second (default: the logged state rate, 30)");
+  render_cmd->add_option("--preset", render.preset, "quality (MSAA, shadows, reflections; default) or preview (none)");
 
   dlmsim::app::GainsOptions gains;
   auto* gains_cmd = app.add_subcommand("gains", "Print the linearised model and the designed LQR gains");
   gains_cmd->add_option("scenario", gains.scenario, "Scenario YAML");
   gains_cmd->add_option("--set", gains.overrides, "Override a scenario key")->take_all()->allow_extra_args(false);
   gains_cmd->add_flag("--json", gains.json, "Print as JSON");
+
+  std::vector<std::string> files;
+  auto* validate_cmd = app.add_subcommand("validate", "Check scenario, pilot and trace files without running them");
+  validate_cmd->add_option("files", files, "Files to check")->required();
 
   dlmsim::batch::BatchOptions batch;
   auto* batch_cmd = app.add_subcommand("batch", "Run many scenarios or a sweep, each in its own worker process");
@@ -69,10 +116,6 @@ int main(int argc, char** argv) {
   merge_cmd->add_option("--out", merge.out_dir, "Output directory for the merged aggregates")->required();
   merge_cmd->add_option("--junit", merge.junit, "Write JUnit XML, one testcase per run");
 
-  std::vector<std::string> files;
-  auto* validate_cmd = app.add_subcommand("validate", "Check scenario, pilot and trace files without running them");
-  validate_cmd->add_option("files", files, "Files to check")->required();
-
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -80,14 +123,19 @@ int main(int argc, char** argv) {
     return code == 0 ? 0 : dlmsim::kExitInput;
   }
   try {
-    if (*run_cmd) return dlmsim::app::RunCommand(run);
+    if (*run_cmd) return RunWithMedia(run, run_video, run_plots);
+    if (*render_cmd) {
+      const dlmsim::render::VideoStats stats = dlmsim::render::RenderVideo(render);
+      std::cout << dlmsim::render::DescribeVideo(render, stats) << "\n";
+      return dlmsim::kExitPass;
+    }
     if (*gains_cmd) return dlmsim::app::GainsCommand(gains);
+    if (*validate_cmd) return dlmsim::app::ValidateCommand(files);
     if (*merge_cmd) {
       if (!batch.inputs.empty()) throw dlmsim::InputError("batch merge: scenarios given before 'merge'");
       return dlmsim::batch::MergeCommand(merge);
     }
     if (*batch_cmd) return dlmsim::batch::BatchCommand(batch);
-    if (*validate_cmd) return dlmsim::app::ValidateCommand(files);
   } catch (const dlmsim::InputError& e) {
     std::cerr << "dlmsim: " << e.what() << "\n";
     return dlmsim::kExitInput;

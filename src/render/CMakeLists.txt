@@ -1,0 +1,13 @@
+# Offscreen rendering (OSMesa + MuJoCo mjv_/mjr_) and the ffmpeg pipe: `dlmsim render`,
+# `dlmsim run --video/--plots`.
+find_path(OSMESA_INCLUDE_DIR GL/osmesa.h REQUIRED)
+find_library(OSMESA_LIBRARY OSMesa REQUIRED)
+find_package(Threads REQUIRED)
+
+add_library(dlmsim_render STATIC gl_context.cc subprocess.cc ffmpeg_encoder.cc run_renderer.cc video.cc)
+target_include_directories(dlmsim_render PUBLIC ${OSMESA_INCLUDE_DIR})
+# MuJoCo loads GL entry points at run time and finds OSMesaGetProcAddress in the process.
+target_link_libraries(dlmsim_render PUBLIC dlmsim_sim dlmsim_hmi dlmsim_plant dlmsim_core ${OSMESA_LIBRARY}
+  Threads::Threads)
+target_compile_definitions(dlmsim_render PRIVATE DLMSIM_MODEL_DIR="${DLMSIM_MODEL_DIR}"
+  DLMSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
