@@ -15,6 +15,7 @@ if(DLMSIM_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
 endif()
+option(DLMSIM_FUZZ "Build the libFuzzer targets of tests/fuzz (clang++; see tools/fuzz)" OFF)
 
 # Debian's mujocoConfig.cmake lists /usr/include/libqhull_r as an include directory of the
 # target without depending on libqhull-dev; define the target from the header and library.

@@ -36,7 +36,6 @@ dlmsim_test(telelocomotion_test SOURCES sim/telelocomotion_test.cc LIBS dlmsim_s
 dlmsim_test(pilot_test SOURCES pilot/pilot_test.cc LIBS dlmsim_sim LABELS scenario)
 dlmsim_test(fault_test SOURCES sim/fault_test.cc LIBS dlmsim_sim LABELS scenario)
 dlmsim_test(trace_replay_test SOURCES sim/trace_replay_test.cc LIBS dlmsim_sim LABELS scenario)
-dlmsim_test(trace_test SOURCES pilot/trace_test.cc LIBS dlmsim_pilot)
 dlmsim_test(cli_test SOURCES app/cli_test.cc LIBS dlmsim_core LABELS scenario)
 dlmsim_test(arm_ik_test SOURCES control/arm_ik_test.cc LIBS dlmsim_control)
 dlmsim_test(impedance_test SOURCES control/impedance_test.cc LIBS dlmsim_control)
@@ -44,6 +43,7 @@ dlmsim_test(arm_blend_test SOURCES control/arm_blend_test.cc LIBS dlmsim_control
 dlmsim_test(contact_state_test SOURCES control/contact_state_test.cc LIBS dlmsim_control)
 dlmsim_test(wrench_estimator_test SOURCES control/wrench_estimator_test.cc LIBS dlmsim_control)
 dlmsim_test(arm_manipulation_test SOURCES control/arm_manipulation_test.cc LIBS dlmsim_control)
+dlmsim_test(trace_test SOURCES pilot/trace_test.cc LIBS dlmsim_pilot)
 
 # The models must pass MuJoCo's own checker and urdfdom's.
 foreach(f satyrr scene_box scene_carry hmi)
@@ -62,3 +62,8 @@ foreach(room render batch)
 endforeach()
 
 add_subdirectory(bench)
+
+# libFuzzer targets (clang++ only; tools/fuzz builds and runs them in build-fuzz/).
+if(DLMSIM_FUZZ)
+  add_subdirectory(fuzz)
+endif()
