@@ -4,6 +4,13 @@
 
 #include "core/error.h"
 
+// libOSMesa keeps the framebuffer objects OSMesaMakeCurrent creates until exit (Mesa's leak,
+// not ours). In sanitizer builds (DLMSIM_SANITIZE) LeakSanitizer would turn every render into
+// exit 1; this hook, read only by the sanitizer runtime, scopes the exemption to that library.
+extern "C" const char* __lsan_default_suppressions() { return "leak:libOSMesa.so\n"; }
+// ... quietly: the suppression report would add lines to our one-line error messages.
+extern "C" const char* __lsan_default_options() { return "print_suppressions=0"; }
+
 namespace dlmsim::render {
 
 OsMesaContext::OsMesaContext(int width, int height)
@@ -18,7 +25,10 @@ OsMesaContext::OsMesaContext(int width, int height)
   }
 }
 
-OsMesaContext::~OsMesaContext() { OSMesaDestroyContext(context_); }
+OsMesaContext::~OsMesaContext() {
+  OSMesaMakeCurrent(nullptr, nullptr, 0, 0, 0);  // unbind first: no dangling current context
+  OSMesaDestroyContext(context_);
+}
 
 MjrContext::MjrContext(const mjModel* m, int font_scale) {
   mjr_defaultContext(&con_);
