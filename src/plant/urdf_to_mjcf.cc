@@ -128,11 +128,13 @@ struct Emitter {
         body << in << "<geom name=\"" << name << "\" class=\"satyrr_collision\" type=\"sphere\" size=\"" << Num(r)
              << "\" " << PoseAttrs(c->origin) << " friction=\"" << Num(opt.hand_friction) << " 0.005 0.0001\"/>\n";
         // Tactile arrays along x, y and z: a contact at direction n from the centre is on the
-        // a-face when both other components are below 0.57 (3·0.57² < 1: no point is on two).
+        // a-face when both other components are below 0.71 r. That covers the whole sphere
+        // (a point's largest component is at least 1/√3 r, the other two at most 1/√2 r each),
+        // so a hand pressing with its edge still feels it: near the edges both arrays report.
         const char* axis_name[3] = {"x", "y", "z"};
         for (int a = 0; a < 3; ++a) {
           std::array<double, 3> half;
-          for (int j = 0; j < 3; ++j) half[j] = j == a ? r + opt.touch_margin_m : 0.57 * r;
+          for (int j = 0; j < 3; ++j) half[j] = j == a ? r + opt.touch_margin_m : 0.71 * r;
           body << in << "<site name=\"" << link.name << "_touch_" << axis_name[a] << "\" type=\"box\" size=\""
                << Vec(half[0], half[1], half[2]) << "\" " << PoseAttrs(c->origin) << " group=\"4\"/>\n";
         }

@@ -85,6 +85,33 @@ TEST(PlantTest, TouchSensorsSeeTheFacePressedIntoTheBox) {
   EXPECT_EQ(s.touch_n[1][0], 0.0);  // the right hand touches nothing
 }
 
+TEST(PlantTest, TouchSensorsCoverTheHandsEdges) {
+  // A box corner edge pressed into the left hand at 45° between +x and −z (a hand pushing
+  // down and forward onto an edge) is felt: the tactile arrays leave no gap on the sphere.
+  Plant p = MakePlant();
+  mjModel* m = p.mutable_model();
+  mjData* d = p.mutable_data();
+  p.Forward();
+  const int box = mj_name2id(m, mjOBJ_JOINT, "box_root");
+  const int hand = p.index().hand_body[0];
+  const double* h = d->xpos + 3 * hand;
+  const double* r = d->xmat + 9 * hand;  // hand axes (columns) in the world
+  // Contact direction n = (x − z)/√2 in the hand frame, 1 mm deep; the box's top back edge
+  // (x = −0.2, z = +0.15 in the box frame) goes there, the box turned so the edge is square.
+  const double c = std::sqrt(0.5);
+  double n_world[3];
+  for (int k = 0; k < 3; ++k) n_world[k] = r[3 * k + 0] * c - r[3 * k + 2] * c;
+  const double depth = 0.025 - 0.001;
+  double* bq = d->qpos + m->jnt_qposadr[box];
+  bq[0] = h[0] + depth * n_world[0] + 0.2;
+  bq[1] = h[1] + depth * n_world[1];
+  bq[2] = h[2] + depth * n_world[2] - 0.15;
+  p.Forward();
+  RobotSensors s;
+  p.ReadSensors(&s);
+  EXPECT_GT(s.touch_n[0][0] + s.touch_n[0][2], 0.0);
+}
+
 TEST(PlantTest, MissingModelPartsAreNamed) {
   const std::string xml = dlmsim::testing::ModelDir() + "/hmi.xml";
   try {
