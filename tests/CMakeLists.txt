@@ -45,6 +45,7 @@ dlmsim_test(wrench_estimator_test SOURCES control/wrench_estimator_test.cc LIBS 
 dlmsim_test(arm_manipulation_test SOURCES control/arm_manipulation_test.cc LIBS dlmsim_control)
 dlmsim_test(arm_physics_test SOURCES control/arm_physics_test.cc LIBS dlmsim_control dlmsim_plant)
 dlmsim_test(trace_test SOURCES pilot/trace_test.cc LIBS dlmsim_pilot)
+dlmsim_test(box_behaviours_test SOURCES pilot/box_behaviours_test.cc LIBS dlmsim_pilot dlmsim_control)
 
 # The models must pass MuJoCo's own checker and urdfdom's.
 foreach(f satyrr scene_box scene_carry hmi)

@@ -7,6 +7,7 @@
 
 #include "core/error.h"
 #include "core/schema.h"
+#include "pilot/box_behaviours.h"
 
 namespace dlmsim::pilot {
 
@@ -199,6 +200,10 @@ const std::vector<Entry>& Registry() {
       {{"yaw_to", "turn the torso to a yaw angle"}, MakeFactory<YawTo>()},
       {{"turn", "spin the robot in place with yaw acceleration, braking to a stop"}, MakeFactory<Turn>()},
       {{"drive_to", "drive to a point, steering with the torso"}, MakeFactory<DriveTo>()},
+      {{"approach_box", "drive behind the box, off-centre for the turn ahead, until the hands touch"},
+       MakeFactory<ApproachBox>()},
+      {{"push_box", "push the box into the slot in D, steering by heading and hand shift"}, MakeFactory<PushBox>()},
+      {{"lift_box", "raise the hands while pushing to break the box's stiction"}, MakeFactory<LiftBox>()},
   };
   return kRegistry;
 }

@@ -23,6 +23,10 @@ struct Observation {
   double robot_speed_m_s = 0.0;  // along its heading
   double robot_yaw_rate_rad_s = 0.0;
   double box_speed_m_s = 0.0;
+  double box_yaw_rate_rad_s = 0.0;
+  double box_half_x_m = 0.0, box_half_y_m = 0.0;  // the box's footprint, as seen (0: no box)
+  // The robot's hands (world frame, m), as seen on the first-person view.
+  std::array<std::array<double, 3>, kArms> hand_m{};
   HmiSample self;               // own body state as the HMI measures it (proprioception)
   double haptic_force_n = 0.0;  // felt at the torso
   double haptic_moment_nm = 0.0;

@@ -6,6 +6,7 @@
 
 #include "core/error.h"
 #include "pilot/behaviours.h"
+#include "pilot/box_plan.h"
 
 namespace dlmsim::pilot {
 namespace {
@@ -57,6 +58,11 @@ PilotSpec LoadPilotFile(const std::string& path) {
     k.Number("until.yaw_rate_below", &p.until.yaw_rate_below, 0.0, 100.0);
     k.Number("until.distance_m", &p.until.distance_m, 0.0, 1e5);
     k.Number("until.speed_below", &p.until.speed_below, 0.0, 100.0);
+    k.Number("until.box_gap_below_m", &p.until.box_gap_below_m, -1.0, 10.0);
+    k.Number("until.box_seated_m", &p.until.box_seated_m, 0.0, 1.0);
+    k.Number("until.box_still_s", &p.until.box_still_s, 0.0, 1e5);
+    k.Number("until.moment_above_nm", &p.until.moment_above_nm, 0.0, 1e3);
+    k.Number("until.box_moved_m", &p.until.box_moved_m, 0.0, 1e3);
     k.Number("until.timeout_s", &p.until.timeout_s, 0.0, 1e5);
     k.ApplyDocument(ph, path, {"params"});  // params are the behaviour's to check
     const YAML::Node params = ph["params"];
@@ -90,6 +96,8 @@ void ScriptedPilot::StartPhase(int i, const Observation& obs) {
   start_yaw_ = yaw_unwrapped_;
   start_x_ = obs.robot.x_m;
   start_y_ = obs.robot.y_m;
+  box_start_x_ = obs.box.x_m;
+  box_start_y_ = obs.box.y_m;
   if (finished()) return;
   const PhaseSpec& p = phases_[i];
   const Mode s = ToMode(p.s, want_s_), y = ToMode(p.y, want_y_), a = ToMode(p.a, want_a_);
@@ -118,6 +126,12 @@ bool ScriptedPilot::PhaseDone(const Observation& obs) const {
   check(u.yaw_rate_below >= 0.0, std::abs(obs.robot_yaw_rate_rad_s) < u.yaw_rate_below);
   check(u.distance_m >= 0.0, std::hypot(obs.robot.x_m - start_x_, obs.robot.y_m - start_y_) >= u.distance_m);
   check(u.speed_below >= 0.0, std::abs(obs.robot_speed_m_s) < u.speed_below);
+  check(u.box_gap_below_m > -1e9, HandGap(obs) < u.box_gap_below_m);
+  check(u.box_seated_m >= 0.0, SeenSeated(obs, u.box_seated_m, 0.15));
+  // "Not moving" counts from the phase's start at the earliest.
+  check(u.box_still_s >= 0.0, obs.time_s - std::max(box_moved_s_, phase_start_s_) >= u.box_still_s);
+  check(u.moment_above_nm >= 0.0, std::abs(obs.haptic_moment_nm) > u.moment_above_nm);
+  check(u.box_moved_m >= 0.0, std::hypot(obs.box.x_m - box_start_x_, obs.box.y_m - box_start_y_) >= u.box_moved_m);
   return any && all;
 }
 
@@ -131,6 +145,7 @@ void ScriptedPilot::Act(const Observation& obs, Intent* intent) {
   yaw_unwrapped_ += WrapAngle(obs.robot.yaw_rad - last_yaw_);
   last_yaw_ = obs.robot.yaw_rad;
 
+  if (obs.box_speed_m_s >= 0.01) box_moved_s_ = obs.time_s;
   if (phase_ < 0) StartPhase(0, obs);
   while (!finished() && PhaseDone(obs)) StartPhase(phase_ + 1, obs);
 

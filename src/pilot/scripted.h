@@ -26,13 +26,18 @@ namespace dlmsim::pilot {
 
 // A phase ends when every condition that is set holds (AND), or at its timeout.
 struct Until {
-  double time_s = -1.0;          // absolute run time reached
-  double elapsed_s = -1.0;       // time in this phase
-  double turned_deg = -1.0;      // |robot yaw change| since the phase began
-  double yaw_rate_below = -1.0;  // |robot yaw rate| below, rad/s
-  double distance_m = -1.0;      // robot travel since the phase began
-  double speed_below = -1.0;     // |robot speed| below, m/s
-  double timeout_s = -1.0;       // ends the phase whatever the rest say
+  double time_s = -1.0;           // absolute run time reached
+  double elapsed_s = -1.0;        // time in this phase
+  double turned_deg = -1.0;       // |robot yaw change| since the phase began
+  double yaw_rate_below = -1.0;   // |robot yaw rate| below, rad/s
+  double distance_m = -1.0;       // robot travel since the phase began
+  double speed_below = -1.0;      // |robot speed| below, m/s
+  double box_gap_below_m = -1e9;  // a robot hand is closer than this to the pushed face (set: > −1e9)
+  double box_seated_m = -1.0;     // the box looks home: centre within this of the seat, heading within 0.15 rad
+  double box_still_s = -1.0;      // the box has not moved (speed < 0.01 m/s) for this long
+  double moment_above_nm = -1.0;  // |haptic moment| felt above this
+  double box_moved_m = -1.0;      // the box has moved this far since the phase began
+  double timeout_s = -1.0;        // ends the phase whatever the rest say
 };
 
 // The behaviour interface: targets for the operator's lean, torso yaw and arms.
@@ -89,7 +94,9 @@ class ScriptedPilot final : public Pilot {
   double phase_start_s_ = 0.0;
   double start_yaw_ = 0.0, yaw_unwrapped_ = 0.0, last_yaw_ = 0.0;
   double start_x_ = 0.0, start_y_ = 0.0;
+  double box_start_x_ = 0.0, box_start_y_ = 0.0;
   bool yaw_init_ = false;
+  double box_moved_s_ = 0.0;  // last time the box was seen moving
   Mode want_s_ = Mode::kP, want_y_ = Mode::kP, want_a_ = Mode::kP;
   double want_since_s_[3] = {0.0, 0.0, 0.0};
   Intent held_;  // last intent (modes latch through the trigger latency)

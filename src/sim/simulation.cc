@@ -261,6 +261,14 @@ pilot::Observation Simulation::ObserveWorld() const {
     o.box = {bq[0], bq[1], 2.0 * std::atan2(bq[6], bq[3])};
     const mjtNum* bv = d->qvel + world_.box_qvel;
     o.box_speed_m_s = std::hypot(bv[0], bv[1]);
+    o.box_yaw_rate_rad_s = bv[5];  // free joint: angular velocity in the body frame; z stays vertical
+    const mjtNum* size = plant_->model()->geom_size + 3 * world_.box_geom;
+    o.box_half_x_m = size[0];
+    o.box_half_y_m = size[1];
+  }
+  for (int a = 0; a < kArms; ++a) {
+    const mjtNum* h = d->xpos + 3 * plant_->index().hand_body[a];
+    o.hand_m[a] = {h[0], h[1], h[2]};
   }
   if (world_.slot_body >= 0) {
     const mjtNum* sp = plant_->model()->body_pos + 3 * world_.slot_body;

@@ -1,0 +1,205 @@
+#include "pilot/box_behaviours.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "pilot/behaviours.h"
+#include "pilot/box_plan.h"
+
+namespace dlmsim::pilot {
+namespace {
+
+constexpr double kYawLimit = 1.0471975511965976;  // the HMI's ±π/3
+
+// π_y(P): the heading follows k_y φ_H + φ_offset. A person steering watches the heading
+// error and turns the torso by it over k_y: a proportional share at once (lead), and the
+// rest a little at a time (integral action, so a heading the box's drag holds back still
+// gets there). `integral` is the steering memory, radians of torso yaw.
+double SteerTorso(const Observation& o, double* integral, double want_heading, double k_y, double lead,
+                  double gain_per_s, double dt_s) {
+  const double err = WrapAngle(want_heading - o.robot.yaw_rad);
+  *integral = std::clamp(*integral + gain_per_s * dt_s * err / k_y, -kYawLimit, kYawLimit);
+  return std::clamp(*integral + lead * err / k_y, -kYawLimit, kYawLimit);
+}
+
+// Hands stay this far inside the face's edges (the hand is a 2.5 cm sphere), m.
+constexpr double kHandMarginM = 0.04;
+// Box speed at which the pilot steers with full authority, m/s; how far off the face's
+// normal it turns while the box is stuck, rad.
+constexpr double kSteerSpeedMS = 0.1;
+constexpr double kStuckSteerRad = 0.05;
+// Below this box speed the pilot takes the box as stuck, m/s.
+constexpr double kStuckSpeedMS = 0.02;
+// How quickly the pilot moves its hands toward the contact offset it wants, 1/s.
+constexpr double kShiftRatePerS = 2.0;
+
+double StepDt(double t, double* last_t) {
+  const double dt = std::clamp(t - *last_t, 0.0, 0.01);
+  *last_t = t;
+  return dt;
+}
+
+}  // namespace
+
+void PushPosture::Declare(Schema* k) {
+  k->Number("params.hand_forward_m", &forward_m, 0.0, 0.58);
+  k->Number("params.hand_down_m", &down_m, 0.0, 0.58);
+  k->Number("params.hand_spread_m", &spread_m, -0.2, 0.2);
+}
+
+void PushPosture::Apply(double shift_m, double lift_m, double weight, Intent* in) const {
+  const HumanArm arm;
+  for (int side = 0; side < kArms; ++side) {
+    // Shifting both hands left moves the left hand outward and the right hand inward.
+    const double outward = spread_m + (side == 0 ? shift_m : -shift_m);
+    const HandTarget t{weight * forward_m, weight * outward, down_m - weight * lift_m};
+    const auto q = ArmAnglesFor(arm, side, weight > 0.0 ? t : HandTarget{});
+    for (int j = 0; j < kArmJoints; ++j) in->arm_q_rad[side][j] = q[j];
+  }
+}
+
+void ApproachBox::Declare(Schema* k, ApproachBox* b) {
+  b->posture_.Declare(k);
+  k->Number("params.standoff_m", &b->standoff_m_, 0.0, 3.0);
+  k->Number("params.offset_gain_m_per_rad", &b->offset_gain_m_per_rad_, 0.0, 2.0);
+  k->Number("params.max_offset_m", &b->max_offset_m_, 0.0, 0.15);
+  k->Number("params.speed_m_s", &b->speed_m_s_, 0.0, 1.0);
+  k->Number("params.creep_m_s", &b->creep_m_s_, 0.0, 0.5);
+  k->Number("params.k_v", &b->k_v_, 0.1, 10.0);
+  k->Number("params.k_y", &b->k_y_, 0.1, 10.0);
+  k->Number("params.yaw_gain_per_s", &b->yaw_gain_per_s_, 0.0, 50.0);
+  k->Number("params.arms_s", &b->arms_s_, 0.0, 10.0);
+}
+
+void ApproachBox::Start(const Observation& o) {
+  yaw_cmd_ = o.self.phi_h_rad;
+  last_t_ = o.time_s;
+}
+
+void ApproachBox::Act(const Observation& o, double t, Intent* in) {
+  const double dt = StepDt(o.time_s, &last_t_);
+  const double h = BoxPushHeading(o);
+  const double nx = std::cos(h), ny = std::sin(h);
+  // Off-centre stance: push right of centre to turn the box left, and vice versa.
+  const double turn = WrapAngle(PathHeading(o, 0.8) - h);
+  const double offset = std::clamp(-offset_gain_m_per_rad_ * turn, -max_offset_m_, max_offset_m_);
+  // The robot's lateral error from the line through the offset point along the push axis.
+  const double rx = o.robot.x_m - o.box.x_m, ry = o.robot.y_m - o.box.y_m;
+  const double lateral = -ny * rx + nx * ry - offset;
+  const double gap = HandGap(o);
+  // Line following: head back onto the line over a distance of about a metre.
+  const double want_heading = WrapAngle(h - std::atan2(lateral, 0.6));
+  in->yaw_rad = SteerTorso(o, &yaw_cmd_, want_heading, k_y_, 0.0, yaw_gain_per_s_, dt);
+  // Fast while far, a creep for the last part so the hands meet the face gently.
+  const double far = std::max(0.0, gap - standoff_m_);
+  const double v = std::min(speed_m_s_, std::max(creep_m_s_, 0.8 * far));
+  in->lean_rad = std::clamp(v / k_v_, -0.15, 0.15);
+  posture_.Apply(0.0, 0.0, arms_s_ > 0.0 ? std::min(1.0, t / arms_s_) : 1.0, in);
+}
+
+void PushBox::Declare(Schema* k, PushBox* b) {
+  b->posture_.Declare(k);
+  k->Number("params.speed_m_s", &b->speed_m_s_, 0.0, 1.0);
+  k->Number("params.final_speed_m_s", &b->final_speed_m_s_, 0.0, 1.0);
+  k->Number("params.slow_within_m", &b->slow_within_m_, 0.0, 5.0);
+  k->Number("params.lookahead_m", &b->lookahead_m_, 0.1, 5.0);
+  k->Number("params.lean_ff_rad", &b->lean_ff_rad_, -0.3, 0.3);
+  k->Number("params.k_lean", &b->k_lean_, 0.0, 5.0);
+  k->Number("params.ki_lean", &b->ki_lean_, 0.0, 5.0);
+  k->Number("params.ramp_rad_s", &b->ramp_rad_s_, 0.0, 1.0);
+  k->Number("params.max_lean_rad", &b->max_lean_rad_, 0.0, 0.4);
+  k->Number("params.adapt_per_s", &b->adapt_per_s_, 0.0, 10.0);
+  k->Number("params.steer_gain", &b->steer_gain_, -1.0, 5.0);
+  k->Number("params.max_steer_rad", &b->max_steer_rad_, 0.0, 1.0);
+  k->Number("params.k_y", &b->k_y_, 0.1, 10.0);
+  k->Number("params.yaw_gain_per_s", &b->yaw_gain_per_s_, 0.0, 50.0);
+  k->Number("params.steer_lead", &b->steer_lead_, 0.0, 2.0);
+  k->Number("params.shift_gain_m_per_rad", &b->shift_gain_m_per_rad_, 0.0, 2.0);
+  k->Number("params.shift_damping_m_s_per_rad", &b->shift_damping_m_s_per_rad_, 0.0, 5.0);
+  k->Number("params.max_shift_m", &b->max_shift_m_, 0.0, 0.15);
+  k->Number("params.lift_m", &b->lift_m_, 0.0, 0.3);
+}
+
+void PushBox::Start(const Observation& o) {
+  yaw_cmd_ = o.self.phi_h_rad;
+  integral_rad_ = lean_ff_rad_;
+  bias_rad_ = 0.0;
+  yaw_bias_rad_ = 0.0;
+  last_t_ = o.time_s;
+  shift_m_ = 0.0;
+  // Half the distance between the hands as seen: how far the midpoint may move.
+  hand_half_span_m_ = 0.5 * std::hypot(o.hand_m[0][0] - o.hand_m[1][0], o.hand_m[0][1] - o.hand_m[1][1]);
+}
+
+void PushBox::Act(const Observation& o, double, Intent* in) {
+  const double dt = StepDt(o.time_s, &last_t_);
+  const SlotView v = BoxInSlotFrame(o);
+  const double box_heading = BoxPushHeading(o);
+  const double path = PathHeading(o, lookahead_m_);
+  const double box_err = WrapAngle(path - box_heading);
+  // The robot drives the path; the box, pushed by two hands across its face, turns toward
+  // the pusher's heading. Over-steer by the box's lag (steer_gain), limited so the hands
+  // stay square enough on the face.
+  // The box goes where it is pushed: the robot drives the path heading (over-steering by
+  // the box's own lag, steer_gain), never so far off the face's normal that a hand slips
+  // off. A box that is not sliding cannot be steered: until it moves, stay square to it.
+  const double moving = std::clamp(o.box_speed_m_s / kSteerSpeedMS, 0.0, 1.0);
+  const double max_rel = kStuckSteerRad + moving * std::max(0.0, max_steer_rad_ - kStuckSteerRad);
+  const double want = WrapAngle(box_heading + std::clamp(box_err + steer_gain_ * box_err, -max_rel, max_rel));
+  const double yaw = SteerTorso(o, &yaw_cmd_, want, k_y_, steer_lead_, yaw_gain_per_s_ * moving, dt);
+  // Speed loop: slow down for the last stretch into the bay.
+  const double to_go = std::max(0.0, -v.along_m);
+  const double v_want = to_go < slow_within_m_ ? final_speed_m_s_ + (speed_m_s_ - final_speed_m_s_) * to_go /
+                                                                        std::max(1e-6, slow_within_m_)
+                                               : speed_m_s_;
+  // The pilot does not know the box's mass or friction: while the box is stuck it leans in
+  // slowly (ramp_rad_s) until it gives, and once it slides a PI loop on its speed holds the
+  // lean near what keeps it going. So a light box is not shoved and a heavy one still goes.
+  const double v_err = v_want - o.box_speed_m_s;
+  const double base_rate = o.box_speed_m_s < kStuckSpeedMS ? ramp_rad_s_ : ki_lean_ * v_err;
+  integral_rad_ = std::clamp(integral_rad_ + base_rate * dt, -max_lean_rad_, max_lean_rad_);
+  const double lean = std::clamp(integral_rad_ + k_lean_ * v_err, -max_lean_rad_, max_lean_rad_);
+  // Holding a lean against the haptic push: the posture target adapts (as in `lean`).
+  bias_rad_ = std::clamp(bias_rad_ + adapt_per_s_ * (lean - o.self.theta_h_rad) * dt, -0.3, 0.3);
+  in->lean_rad = lean + bias_rad_;
+  // Likewise the torso: the moment feedback turns it, and the pilot holds the yaw it means.
+  yaw_bias_rad_ = std::clamp(yaw_bias_rad_ + adapt_per_s_ * (yaw - o.self.phi_h_rad) * dt, -0.3, 0.3);
+  in->yaw_rad = std::clamp(yaw + yaw_bias_rad_, -kYawLimit, kYawLimit);
+  // r-adjustment: the contact point right of the face's centre turns the box left
+  // (counter-clockwise). The pilot watches where its hands are on the face and moves them
+  // toward the offset it wants, keeping both hands on the face.
+  const double half_face = std::max(0.0, o.box_half_y_m - kHandMarginM);
+  // PD on the box's heading: the box turns at a rate set by the offset, so its own yaw
+  // rate (seen) damps the correction before it overshoots.
+  const double want_offset =
+      std::clamp(-shift_gain_m_per_rad_ * box_err + shift_damping_m_s_per_rad_ * o.box_yaw_rate_rad_s, -max_shift_m_,
+                 max_shift_m_);
+  const double target = std::clamp(want_offset, -half_face + hand_half_span_m_, half_face - hand_half_span_m_);
+  shift_m_ = std::clamp(shift_m_ + kShiftRatePerS * dt * (target - HandOffset(o)), -0.15, 0.15);
+  posture_.Apply(shift_m_, lift_m_, 1.0, in);
+}
+
+void LiftBox::Declare(Schema* k, LiftBox* b) {
+  b->posture_.Declare(k);
+  k->Number("params.lift_m", &b->lift_m_, 0.0, 0.3);
+  k->Number("params.ramp_s", &b->ramp_s_, 0.0, 5.0);
+  k->Number("params.hold_s", &b->hold_s_, 0.0, 30.0);
+  k->Number("params.lean_rad", &b->lean_rad_, -0.3, 0.3);
+  k->Number("params.adapt_per_s", &b->adapt_per_s_, 0.0, 10.0);
+}
+
+void LiftBox::Start(const Observation& o) {
+  yaw_cmd_ = o.self.phi_h_rad;
+  bias_rad_ = 0.0;
+}
+
+void LiftBox::Act(const Observation& o, double t, Intent* in) {
+  // Up over ramp_s, held, then down again over ramp_s.
+  const double up = ramp_s_ > 0.0 ? std::clamp(std::min(t, 2.0 * ramp_s_ + hold_s_ - t) / ramp_s_, 0.0, 1.0) : 1.0;
+  bias_rad_ = std::clamp(bias_rad_ + adapt_per_s_ * (lean_rad_ - o.self.theta_h_rad) * 0.001, -0.3, 0.3);
+  in->lean_rad = lean_rad_ + bias_rad_;
+  in->yaw_rad = yaw_cmd_;
+  posture_.Apply(0.0, up * lift_m_, 1.0, in);
+}
+
+}  // namespace dlmsim::pilot

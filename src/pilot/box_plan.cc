@@ -1,0 +1,66 @@
+#include "pilot/box_plan.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include "pilot/behaviours.h"
+
+namespace dlmsim::pilot {
+
+double BoxPushHeading(const Observation& o) {
+  // The slot opens toward its −x: the box travels along +x of the slot frame.
+  const double toward_slot = o.slot.yaw_rad;
+  double h = o.box.yaw_rad;
+  if (std::cos(WrapAngle(h - toward_slot)) < 0.0) h = WrapAngle(h + std::numbers::pi);
+  return h;
+}
+
+SlotView BoxInSlotFrame(const Observation& o) {
+  const double c = std::cos(o.slot.yaw_rad), s = std::sin(o.slot.yaw_rad);
+  const double dx = o.box.x_m - o.slot.x_m, dy = o.box.y_m - o.slot.y_m;
+  return {c * dx + s * dy, -s * dx + c * dy, WrapAngle(BoxPushHeading(o) - o.slot.yaw_rad)};
+}
+
+double PathHeading(const Observation& o, double lookahead_m) {
+  const SlotView v = BoxInSlotFrame(o);
+  // Aim at a point on the axis ahead of the box, but not beyond the seat: near the end the
+  // aim point closes in, so the box comes in straight.
+  const double ahead = std::max(0.15, std::min(lookahead_m, -v.along_m));
+  return WrapAngle(o.slot.yaw_rad + std::atan2(-v.lateral_m, ahead));
+}
+
+namespace {
+
+// The pushed face: the box's back face along its push heading.
+void PushedFace(const Observation& o, double* cx, double* cy, double* nx, double* ny) {
+  const double h = BoxPushHeading(o);
+  *nx = std::cos(h);
+  *ny = std::sin(h);
+  *cx = o.box.x_m - o.box_half_x_m * *nx;
+  *cy = o.box.y_m - o.box_half_x_m * *ny;
+}
+
+}  // namespace
+
+double HandGap(const Observation& o) {
+  double cx, cy, nx, ny;
+  PushedFace(o, &cx, &cy, &nx, &ny);
+  double gap = 1e9;
+  for (const auto& hand : o.hand_m) gap = std::min(gap, (cx - hand[0]) * nx + (cy - hand[1]) * ny);
+  return gap;
+}
+
+double HandOffset(const Observation& o) {
+  double cx, cy, nx, ny;
+  PushedFace(o, &cx, &cy, &nx, &ny);
+  const double mx = 0.5 * (o.hand_m[0][0] + o.hand_m[1][0]), my = 0.5 * (o.hand_m[0][1] + o.hand_m[1][1]);
+  return -ny * (mx - cx) + nx * (my - cy);
+}
+
+bool SeenSeated(const Observation& o, double tol_m, double yaw_tol_rad) {
+  const SlotView v = BoxInSlotFrame(o);
+  return std::hypot(v.along_m, v.lateral_m) < tol_m && std::abs(v.yaw_err_rad) < yaw_tol_rad;
+}
+
+}  // namespace dlmsim::pilot

@@ -1,0 +1,42 @@
+// What a pilot reads off the first-person view when it pushes the box into the slot: the
+// box in the slot's frame, the heading that brings it onto the slot's axis, and how far the
+// robot's hands are from the face it pushes. Pure geometry on the Observation: the pilot
+// plans from the box and slot it sees, so moving either needs no pilot edit.
+#ifndef DLMSIM_PILOT_BOX_PLAN_H_
+#define DLMSIM_PILOT_BOX_PLAN_H_
+
+#include "pilot/pilot.h"
+
+namespace dlmsim::pilot {
+
+// The box's pushing heading: its long axis (x), taken in the direction that points from the
+// box toward the slot entrance (the box is symmetric under a half turn).
+double BoxPushHeading(const Observation& o);
+
+// Box centre in the slot frame (x into the bay, origin at the seated centre) and its
+// heading error against the slot's axis, wrapped to (−π/2, π/2].
+struct SlotView {
+  double along_m = 0.0;    // negative before the box reaches the seat
+  double lateral_m = 0.0;  // left of the slot axis positive
+  double yaw_err_rad = 0.0;
+};
+SlotView BoxInSlotFrame(const Observation& o);
+
+// Pure pursuit onto the slot axis: the heading toward the point `lookahead_m` ahead of the
+// box's projection on the axis (never past the seat).
+double PathHeading(const Observation& o, double lookahead_m);
+
+// Distance from the nearer robot hand to the pushed face's plane (negative: pressing in), m.
+double HandGap(const Observation& o);
+
+// Lateral offset of the hands' midpoint from the pushed face's centre, in the box's frame
+// (left of the push direction positive), m.
+double HandOffset(const Observation& o);
+
+// The pilot's own judgement that the box is home: centre within tol_m of the seat, heading
+// within yaw_tol_rad of the slot's.
+bool SeenSeated(const Observation& o, double tol_m, double yaw_tol_rad);
+
+}  // namespace dlmsim::pilot
+
+#endif  // DLMSIM_PILOT_BOX_PLAN_H_

@@ -1,0 +1,178 @@
+// The slotting pilot's building blocks: the operator's own arm IK, the geometry it reads off
+// the view (box in the slot frame, path heading, hand gap and offset) and the box
+// behaviours' closed-loop responses on synthetic observations.
+#include <cmath>
+#include <numbers>
+#include <random>
+
+#include <gtest/gtest.h>
+#include <yaml-cpp/yaml.h>
+
+#include "control/arm_ik.h"
+#include "control/robot_model.h"
+#include "core/error.h"
+#include "pilot/arm_pose.h"
+#include "pilot/behaviours.h"
+#include "pilot/box_behaviours.h"
+#include "pilot/box_plan.h"
+
+namespace dlmsim::pilot {
+namespace {
+
+constexpr double kPi = std::numbers::pi;
+
+TEST(ArmPoseTest, AnglesPutTheHandOnTargetWithinReach) {
+  const HumanArm arm;
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> fwd(0.05, 0.35), out(-0.1, 0.1), down(0.25, 0.5);
+  for (int i = 0; i < 200; ++i) {
+    const HandTarget t{fwd(rng), out(rng), down(rng)};
+    if (std::hypot(t.forward_m, t.outward_m, t.down_m) > 0.57) continue;
+    if (std::abs(std::atan2(t.outward_m, t.forward_m)) > 0.6) continue;  // beyond the yaw range
+    for (int side = 0; side < kArms; ++side) {
+      const HandTarget got = HandFor(arm, side, ArmAnglesFor(arm, side, t));
+      EXPECT_NEAR(got.forward_m, t.forward_m, 1e-9);
+      EXPECT_NEAR(got.outward_m, t.outward_m, 1e-9);
+      EXPECT_NEAR(got.down_m, t.down_m, 1e-9);
+    }
+  }
+}
+
+TEST(ArmPoseTest, OutOfReachStraightensTowardTheTarget) {
+  const HumanArm arm;
+  const HandTarget far{1.0, 0.0, 1.0};
+  const HandTarget got = HandFor(arm, 0, ArmAnglesFor(arm, 0, far));
+  EXPECT_NEAR(std::hypot(got.forward_m, got.down_m), arm.upper_arm_m + arm.forearm_m, 1e-6);
+  EXPECT_NEAR(std::atan2(got.forward_m, got.down_m), kPi / 4.0, 1e-6);
+}
+
+TEST(ArmPoseTest, MirrorTargetsGiveMirrorRobotHands) {
+  // Through the controller's IK_H→R: the same (forward, outward, down) on both arms puts the
+  // robot's hands at mirror-image points of its torso frame.
+  const auto model = control::RobotModel::FromUrdfFile(DLMSIM_URDF_PATH);
+  const control::HumanArmParams human;
+  for (const double spread : {-0.06, 0.0, 0.04}) {
+    Eigen::Vector3d hand[kArms];
+    for (int side = 0; side < kArms; ++side) {
+      const auto q = ArmAnglesFor(HumanArm{}, side, HandTarget{0.28, spread, 0.45});
+      control::ArmIkResult r;
+      control::HumanToRobotArmIk(model, human, side, control::ArmVector{q[0], q[1], q[2], q[3]}, &r);
+      EXPECT_FALSE(r.joint_clamped) << "spread " << spread;
+      hand[side] = model.HandPosition(side, r.q_rad);
+    }
+    EXPECT_NEAR(hand[0].x(), hand[1].x(), 1e-9);
+    EXPECT_NEAR(hand[0].y(), -hand[1].y(), 1e-9);
+    EXPECT_NEAR(hand[0].z(), hand[1].z(), 1e-9);
+  }
+}
+
+// A box 0.40 × 0.30 at (bx, by, yaw), the slot at (2.5, 0.7, 25°), hands at the given points.
+Observation View(double bx, double by, double byaw, double hand_x = 0.0, double hand_y = 0.0) {
+  Observation o;
+  o.box = {bx, by, byaw};
+  o.box_half_x_m = 0.2;
+  o.box_half_y_m = 0.15;
+  o.slot = {2.5, 0.7, 25.0 * kPi / 180.0};
+  o.hand_m[0] = {hand_x, hand_y + 0.1, 0.25};
+  o.hand_m[1] = {hand_x, hand_y - 0.1, 0.25};
+  return o;
+}
+
+TEST(BoxPlanTest, BoxInSlotFrame) {
+  const Observation seated = View(2.5, 0.7, 25.0 * kPi / 180.0);
+  const SlotView s = BoxInSlotFrame(seated);
+  EXPECT_NEAR(s.along_m, 0.0, 1e-12);
+  EXPECT_NEAR(s.lateral_m, 0.0, 1e-12);
+  EXPECT_NEAR(s.yaw_err_rad, 0.0, 1e-12);
+  EXPECT_TRUE(SeenSeated(seated, 0.03, 0.15));
+  // One metre back along the slot axis, 0.2 m to its left, heading turned half round (the
+  // box is symmetric, so that is the same push heading).
+  const double a = 25.0 * kPi / 180.0;
+  const Observation back = View(2.5 - std::cos(a) - 0.2 * std::sin(a), 0.7 - std::sin(a) + 0.2 * std::cos(a), a + kPi);
+  const SlotView b = BoxInSlotFrame(back);
+  EXPECT_NEAR(b.along_m, -1.0, 1e-9);
+  EXPECT_NEAR(b.lateral_m, 0.2, 1e-9);
+  EXPECT_NEAR(b.yaw_err_rad, 0.0, 1e-9);
+  EXPECT_FALSE(SeenSeated(back, 0.03, 0.15));
+  // Pure pursuit: left of the axis, head right of the slot's heading by atan(0.2 / 0.8).
+  EXPECT_NEAR(PathHeading(back, 0.8), a - std::atan2(0.2, 0.8), 1e-9);
+}
+
+TEST(BoxPlanTest, HandGapAndOffsetOnThePushedFace) {
+  // Box at the origin facing +x toward a slot far ahead: the pushed face is x = −0.2.
+  Observation o = View(0.0, 0.0, 0.0, -0.3, 0.05);
+  o.slot = {3.0, 0.0, 0.0};
+  EXPECT_NEAR(HandGap(o), 0.1, 1e-12);
+  EXPECT_NEAR(HandOffset(o), 0.05, 1e-12);
+  o.hand_m[1][0] = -0.18;  // one hand pressing into the face
+  EXPECT_NEAR(HandGap(o), -0.02, 1e-12);
+}
+
+std::unique_ptr<Behaviour> Make(const std::string& name, const std::string& params = "{}") {
+  return MakeBehaviour(name, YAML::Load(params), "test.yaml", "test.yaml:1", PilotSettings{});
+}
+
+TEST(BoxBehaviourTest, ApproachLeansForwardWithArmsOutUntilTheFace) {
+  auto b = Make("approach_box", "{arms_s: 0}");
+  Observation o = View(0.7, 0.0, 0.0, 0.0, 0.0);
+  o.slot = {3.0, 0.0, 0.0};
+  b->Start(o);
+  Intent in;
+  b->Act(o, 0.5, &in);
+  EXPECT_GT(in.lean_rad, 0.0);                // drives toward the box (π_s(P): lean = speed)
+  for (int side = 0; side < kArms; ++side) {  // arms out: hands well forward of the shoulders
+    EXPECT_GT(HandFor(HumanArm{}, side, in.arm_q_rad[side]).forward_m, 0.25);
+  }
+}
+
+TEST(BoxBehaviourTest, PushLeansHarderWhenTheBoxIsSlowAndShiftsHandsToTurnIt) {
+  auto b = Make("push_box");
+  // The box heading 0 but the path wants it turned left (slot to the front-left): the
+  // hands move right of centre (negative offset) to turn it counter-clockwise.
+  Observation o = View(0.7, 0.0, 0.0, 0.48, 0.0);
+  o.slot = {2.5, 0.7, 25.0 * kPi / 180.0};
+  b->Start(o);
+  Intent slow, fast;
+  for (int i = 0; i < 500; ++i) {
+    o.time_s = 0.001 * i;
+    o.box_speed_m_s = 0.0;
+    b->Act(o, o.time_s, &slow);
+  }
+  auto c = Make("push_box");
+  c->Start(o);
+  for (int i = 0; i < 500; ++i) {
+    o.time_s = 0.001 * i;
+    o.box_speed_m_s = 0.5;
+    c->Act(o, o.time_s, &fast);
+  }
+  EXPECT_GT(slow.lean_rad, fast.lean_rad + 0.05);
+  // Left arm's shoulder yaw more inward (more negative), right arm's more outward than the
+  // centred posture: both hands have moved toward −y.
+  Intent centred;
+  PushPosture{}.Apply(0.0, 0.0, 1.0, &centred);
+  EXPECT_LT(slow.arm_q_rad[0][0], centred.arm_q_rad[0][0] - 0.01);
+  EXPECT_LT(slow.arm_q_rad[1][0], centred.arm_q_rad[1][0] - 0.01);
+}
+
+TEST(BoxBehaviourTest, LiftRaisesTheHandsThenLowersThem) {
+  auto b = Make("lift_box", "{lift_m: 0.1, ramp_s: 0.2, hold_s: 0.5}");
+  Observation o = View(0.7, 0.0, 0.0);
+  b->Start(o);
+  Intent before, top, after;
+  b->Act(o, 0.0, &before);
+  b->Act(o, 0.4, &top);
+  b->Act(o, 1.0, &after);
+  const HandTarget h0 = HandFor(HumanArm{}, 0, before.arm_q_rad[0]);
+  const HandTarget h1 = HandFor(HumanArm{}, 0, top.arm_q_rad[0]);
+  const HandTarget h2 = HandFor(HumanArm{}, 0, after.arm_q_rad[0]);
+  EXPECT_NEAR(h0.down_m - h1.down_m, 0.1, 1e-6);
+  EXPECT_NEAR(h2.down_m, h0.down_m, 1e-6);
+}
+
+TEST(BoxBehaviourTest, ParametersAreChecked) {
+  EXPECT_THROW(Make("push_box", "{max_shift_m: 0.5}"), InputError);
+  EXPECT_THROW(Make("approach_box", "{speed: 1}"), InputError);
+}
+
+}  // namespace
+}  // namespace dlmsim::pilot
