@@ -150,6 +150,35 @@ class DcmPushGrader final : public Grader {
   FallContactDetector fall_;
 };
 
+// Box push (telemanipulation issue): the robot pushes the box with both hands and turns it;
+// graded on the push itself and on feedback_fidelity, the wrench estimate (Eq. 25) against
+// the true contact wrench from MuJoCo's contact forces (world truth, grader side only).
+class BoxPushGrader final : public Grader {
+ public:
+  explicit BoxPushGrader(const GradingConfig& g) : g_(g) {}
+  void Observe(const StepView& v) override;
+  void Finish(const control::RobotController& ctrl, GradeReport* report) override;
+
+ private:
+  void Index(const StepView& v);
+
+  GradingConfig g_;
+  std::vector<signed char> hand_of_geom_;  // per geom: 0 left hand, 1 right hand, 2 other robot geom, −1 none
+  bool started_ = false;
+  double box_x0_ = 0.0, box_y0_ = 0.0, box_yaw0_ = 0.0, box_yaw_ = 0.0, last_box_yaw_ = 0.0;
+  double box_travel_m_ = 0.0, max_box_turn_rad_ = 0.0;
+  double max_pitch_ = 0.0;
+  // Fidelity accumulators over the steps with true hand contact: moment correlation sums
+  // and hand-force error energy.
+  long contact_n_ = 0;
+  double sm_ = 0.0, st_ = 0.0, smm_ = 0.0, stt_ = 0.0, smt_ = 0.0;
+  double force_err2_ = 0.0, force2_ = 0.0;
+  double peak_hand_force_n_ = 0.0, peak_true_moment_nm_ = 0.0;
+  bool filters_primed_ = false;
+  double f_est_[kArms][3] = {}, f_true_[kArms][3] = {}, m_est_ = 0.0, m_true_ = 0.0;
+  FallContactDetector fall_;
+};
+
 // Station keeping (foundation issue): stays upright, stays put, rejects a push.
 class StationKeepingGrader final : public Grader {
  public:

@@ -10,7 +10,7 @@ Schema ScenarioSchema(Scenario* s) {
   Schema k;
   k.String("name", &s->name);
   k.String("description", &s->description);
-  k.Enum("task", &s->task, {"station_keeping", "velocity_tracking", "turn_in_place", "dcm_push"});
+  k.Enum("task", &s->task, {"station_keeping", "velocity_tracking", "turn_in_place", "dcm_push", "box_push"});
   k.Number("duration_s", &s->duration_s, 0.01, 3600.0);
   k.Unsigned("seed", &s->seed);
   k.Enum("world.scene", &s->scene, {"box", "carry"});
@@ -52,6 +52,10 @@ Schema ScenarioSchema(Scenario* s) {
   k.Number("grading.heading_jump_deg", &s->grading.heading_jump_deg, 0.0, 360.0);
   k.Number("grading.yaw_track_deg", &s->grading.yaw_track_deg, 0.0, 360.0);
   k.Number("grading.oppose_fraction", &s->grading.oppose_fraction, 0.0, 1.0);
+  k.Number("grading.box_travel_m", &s->grading.box_travel_m, 0.0, 100.0);
+  k.Number("grading.box_turn_deg", &s->grading.box_turn_deg, 0.0, 360.0);
+  k.Number("grading.fidelity_r", &s->grading.fidelity_r, -1.0, 1.0);
+  k.Number("grading.fidelity_force_rms", &s->grading.fidelity_force_rms, 0.0, 10.0);
   k.Number("video.rate_hz", &s->video_rate_hz, 1.0, 1000.0);
   k.Bool("controller.apply_switch_resets", &s->apply_switch_resets);
   k.Number("controller.watchdog_s", &s->watchdog_s, 0.005, 10.0);

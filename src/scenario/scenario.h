@@ -58,7 +58,11 @@ struct GradingConfig {
   double settle_rate_rad_s = 0.05;
   double heading_jump_deg = 1.0;
   double yaw_track_deg = 3.0;
-  double oppose_fraction = 0.9;  // dcm push: share of leaning contact time F_xH < 0
+  double oppose_fraction = 0.9;     // dcm push: share of leaning contact time F_xH < 0
+  double box_travel_m = 0.5;        // box push: the box moves at least this far
+  double box_turn_deg = 10.0;       // ... and turns at least this much
+  double fidelity_r = 0.8;          // feedback_fidelity: estimated vs true z-moment correlation
+  double fidelity_force_rms = 0.2;  // ... and hand-force error RMS / RMS force while in contact
 };
 
 struct Expectation {

@@ -65,7 +65,24 @@ const std::vector<std::string>& Log::Columns() {
                                                     "box_y_m",
                                                     "box_yaw_rad",
                                                     "fallen",
-                                                    "watchdog"};
+                                                    "watchdog",
+                                                    // π_A: hands (torso frame, from the encoders),
+                                                    // the contact state and the Eq. 25 estimate
+                                                    // (force on the hand, heading frame).
+                                                    "hand_l_x_m",
+                                                    "hand_l_y_m",
+                                                    "hand_l_z_m",
+                                                    "hand_r_x_m",
+                                                    "hand_r_y_m",
+                                                    "hand_r_z_m",
+                                                    "contact_l",
+                                                    "contact_r",
+                                                    "force_l_x_n",
+                                                    "force_l_z_n",
+                                                    "force_r_x_n",
+                                                    "force_r_z_n",
+                                                    "moment_ext_nm",
+                                                    "moment_fb_nm"};
   return kColumns;
 }
 
@@ -286,6 +303,8 @@ void Simulation::RecordState() {
   overlay[kOverlayUa] = static_cast<double>(c.u_a);
   overlay[kOverlayForceN] = hmi_.applied_force_n();
   overlay[kOverlayMomentNm] = hmi_.applied_moment_nm();
+  overlay[kOverlayContactLeft] = control::ModeHasHand(c.contact, 0) ? 1.0 : 0.0;
+  overlay[kOverlayContactRight] = control::ModeHasHand(c.contact, 1) ? 1.0 : 0.0;
   overlay[kOverlayThetaH] = operator_sample_.theta_h_rad;
   overlay[kOverlayPhiH] = operator_sample_.phi_h_rad;
   state_log_.Record(plant_->model(), plant_->data(), overlay);
@@ -332,6 +351,17 @@ void Simulation::Record() {
   }
   row[k++] = c.fallen ? 1.0 : 0.0;
   row[k++] = c.watchdog_hold ? 1.0 : 0.0;
+  for (int a = 0; a < kArms; ++a) {
+    for (int i = 0; i < 3; ++i) row[k++] = c.hand_pos_m[a][i];
+  }
+  row[k++] = control::ModeHasHand(c.contact, 0) ? 1.0 : 0.0;
+  row[k++] = control::ModeHasHand(c.contact, 1) ? 1.0 : 0.0;
+  for (int a = 0; a < kArms; ++a) {
+    row[k++] = c.hand_force_n[a].x();
+    row[k++] = c.hand_force_n[a].z();
+  }
+  row[k++] = c.moment_ext_z_nm;
+  row[k++] = c.moment_fb_nm;
 }
 
 RunResult Simulation::Run() {

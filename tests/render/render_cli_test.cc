@@ -361,11 +361,12 @@ TEST(RunVideo, LogIsByteIdenticalWithAndWithoutVideo) {
   EXPECT_EQ(p.codec, "h264");
   EXPECT_EQ(p.width, 160);
   EXPECT_EQ(p.frames, ExpectedFrames(dir + "/video", 30));
-  // --plots ran tools/plot on the run: the figures whose columns exist, skipped ones noted.
-  for (const char* name : {"odometry.png", "sagittal.png", "yaw.png", "haptic.png"}) {
+  // --plots ran tools/plot on the run: the figures whose columns exist (the log has the
+  // hands and their contact state), the carry figure skipped and noted.
+  for (const char* name : {"odometry.png", "sagittal.png", "yaw.png", "haptic.png", "hands.png", "contact.png"}) {
     EXPECT_EQ(PngSize(dir + "/video/plots/" + name), std::make_pair(kPlotW, kPlotH)) << name;
   }
-  EXPECT_THAT(with.out, HasSubstr("skipped hands.png"));
+  EXPECT_THAT(with.out, HasSubstr("wrote 6 figures"));
 
   // A bad --video path is rejected before the simulation runs (no run directory content).
   const Outcome bad =

@@ -110,6 +110,16 @@ TEST(TelelocomotionTest, WatchdogHoldsTheRobotThroughAnOutageAndTheRunGoesOn) {
   std::istringstream in(csv);
   std::string line;
   std::getline(in, line);
+  // The watchdog column by name (the log grows columns over time).
+  int watchdog_col = -1;
+  {
+    std::stringstream hs(line);
+    std::string name;
+    for (int i = 0; std::getline(hs, name, ','); ++i) {
+      if (name == "watchdog") watchdog_col = i;
+    }
+  }
+  ASSERT_GE(watchdog_col, 0) << "log.csv has no watchdog column";
   double x0 = NAN, y0 = NAN, worst = 0.0;
   int holding = 0;
   while (std::getline(in, line)) {
@@ -117,7 +127,7 @@ TEST(TelelocomotionTest, WatchdogHoldsTheRobotThroughAnOutageAndTheRunGoesOn) {
     std::stringstream ss(line);
     std::string cell;
     while (std::getline(ss, cell, ',')) v.push_back(std::stod(cell));
-    const bool hold = v.back() > 0.5;
+    const bool hold = v[static_cast<std::size_t>(watchdog_col)] > 0.5;
     if (!hold) continue;
     ++holding;
     if (std::isnan(x0)) {
