@@ -6,6 +6,11 @@ set(TEST_DEFS
   DLMSIM_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
   DLMSIM_BINARY="$<TARGET_FILE:dlmsim>")
 
+# Every executable of a `unit` test (and the models they check): all that `tools/test
+# --sanitize` builds, so CI's instrumented build skips the scenario, render and batch tests.
+add_custom_target(dlmsim_unit_tests)
+add_dependencies(dlmsim_unit_tests dlmsim_models)
+
 # dlmsim_test(NAME SOURCES... LIBS libs... [LABELS labels...] [TIMEOUT s])
 function(dlmsim_test name)
   cmake_parse_arguments(T "" "TIMEOUT" "SOURCES;LIBS;LABELS" ${ARGN})
@@ -21,6 +26,9 @@ function(dlmsim_test name)
     set(T_LABELS unit)
   endif()
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "${T_LABELS}" TIMEOUT ${T_TIMEOUT})
+  if("unit" IN_LIST T_LABELS)
+    add_dependencies(dlmsim_unit_tests ${name})
+  endif()
 endfunction()
 
 dlmsim_test(lqr_test SOURCES control/lqr_test.cc LIBS dlmsim_control)
@@ -29,6 +37,7 @@ dlmsim_test(linearization_test SOURCES control/linearization_test.cc LIBS dlmsim
 dlmsim_test(urdf_mjcf_test SOURCES plant/urdf_mjcf_test.cc LIBS dlmsim_control dlmsim_plant)
 dlmsim_test(plant_test SOURCES plant/plant_test.cc LIBS dlmsim_plant)
 dlmsim_test(schema_test SOURCES core/schema_test.cc LIBS dlmsim_core)
+dlmsim_test(error_test SOURCES core/error_test.cc LIBS dlmsim_core)
 dlmsim_test(scenario_test SOURCES scenario/scenario_test.cc LIBS dlmsim_scenario)
 dlmsim_test(link_test SOURCES hmi/link_test.cc LIBS dlmsim_hmi)
 dlmsim_test(balance_test SOURCES sim/balance_test.cc LIBS dlmsim_sim LABELS scenario)

@@ -72,7 +72,7 @@ std::optional<Json> ReadJsonFile(const std::string& path) {
 
 bool SamePlan(const Plan& a, const Plan& b, std::string* why) {
   if (a.name != b.name) {
-    *why = "batch '" + b.name + "', not '" + a.name + "'";
+    *why = "batch " + Quoted(b.name) + ", not " + Quoted(a.name);
     return false;
   }
   if (a.group_by != b.group_by) {

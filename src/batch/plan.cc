@@ -47,7 +47,7 @@ bool EndsWith(const std::string& s, const std::string& suffix) {
 }
 
 std::string Shown(const YAML::Node& n) {
-  if (n.IsScalar()) return "'" + n.Scalar() + "'";
+  if (n.IsScalar()) return Quoted(n.Scalar());
   if (n.IsSequence()) return "a list";
   if (n.IsMap()) return "a mapping";
   return "nothing";
@@ -75,7 +75,7 @@ class BatchFileReader {
       if (std::find(kKeys.begin(), kKeys.end(), key) == kKeys.end()) {
         std::string valid;
         for (const auto& k : kKeys) valid += (valid.empty() ? "" : ", ") + k;
-        throw InputError(Where(path_, kv.first) + ": " + (key.empty() ? Shown(kv.first) : key) +
+        throw InputError(Where(path_, kv.first) + ": " + (key.empty() ? Shown(kv.first) : Printable(key)) +
                          ": unknown key of a batch file (expected one of: " + valid + ")");
       }
     }
@@ -129,7 +129,7 @@ class BatchFileReader {
           } else if (k == "set") {
             Flatten(kv.second, "", key + ".set", &v.set);
           } else {
-            throw InputError(Where(path_, kv.first) + ": " + key + "." + (k.empty() ? Shown(kv.first) : k) +
+            throw InputError(Where(path_, kv.first) + ": " + key + "." + (k.empty() ? Shown(kv.first) : Printable(k)) +
                              ": unknown key of a runs entry (expected scenario or set)");
           }
         }
@@ -266,10 +266,10 @@ class BatchFileReader {
     const std::string s = p.lexically_normal().string();
     std::error_code ec;
     if (!fs::is_regular_file(s, ec)) {
-      throw InputError(Where(path_, n) + ": " + key + ": no such scenario file '" + s + "'");
+      throw InputError(Where(path_, n) + ": " + key + ": no such scenario file " + Quoted(s));
     }
     if (IsBatchFile(s)) {
-      throw InputError(Where(path_, n) + ": " + key + ": '" + s + "' is a batch file (batch files do not nest)");
+      throw InputError(Where(path_, n) + ": " + key + ": " + Quoted(s) + " is a batch file (batch files do not nest)");
     }
     return s;
   }
@@ -277,7 +277,7 @@ class BatchFileReader {
   const SchemaField* Leaf(const YAML::Node& key_node, const std::string& full, const std::string& shown) const {
     const SchemaField* f = schema_.Find(full);
     if (!f && !schema_.IsSection(full)) {
-      throw InputError(Where(path_, key_node) + ": " + shown + ": not a scenario key");
+      throw InputError(Where(path_, key_node) + ": " + Printable(shown) + ": not a scenario key");
     }
     return f;
   }
@@ -461,7 +461,7 @@ Shard ParseShard(const std::string& text) {
     Shard s{std::stoi(text.substr(0, slash)), std::stoi(text.substr(slash + 1))};
     if (s.count >= 1 && s.index < s.count) return s;
   }
-  throw InputError("--shard: expected i/N with 0 <= i < N (e.g. 0/4), got '" + text + "'");
+  throw InputError("--shard: expected i/N with 0 <= i < N (e.g. 0/4), got " + Quoted(text));
 }
 
 std::vector<RunSpec> SelectShard(const std::vector<RunSpec>& runs, const Shard& shard) {
@@ -523,7 +523,7 @@ Plan PlanFromJson(const Json& j, const std::string& file) {
       plan.runs.push_back(std::move(s));
     }
   } catch (const Json::exception& e) {
-    throw InputError(file + ": not a dlmsim batch plan (" + e.what() + ")");
+    throw InputError(file + ": not a dlmsim batch plan (" + Printable(e.what()) + ")");
   }
   return plan;
 }

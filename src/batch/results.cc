@@ -40,6 +40,12 @@ double Num(const Json& j, const char* key) {
   return j.contains(key) && j[key].is_number() ? j[key].get<double>() : 0.0;
 }
 
+// Not Json::value(key, fallback): that throws when the key holds another type ("pass": "rad"),
+// and summary.json is read back from disk, so any shape must be survivable.
+bool Flag(const Json& j, const char* key, bool fallback) {
+  return j.contains(key) && j[key].is_boolean() ? j[key].get<bool>() : fallback;
+}
+
 std::string Fixed3(double v) {
   char buf[48];
   std::snprintf(buf, sizeof(buf), "%.3f", v);
@@ -171,7 +177,7 @@ std::string CriteriaTable(const Json& summary) {
   if (!summary.is_object() || !summary.contains("criteria")) return out;
   for (const auto& c : summary["criteria"]) {
     char line[320];
-    const bool pass = c.value("pass", false);
+    const bool pass = Flag(c, "pass", false);
     std::snprintf(line, sizeof(line), "%-22s %-4s value %-12s limit %-12s %s\n", Str(c, "name").c_str(),
                   pass ? "PASS" : "FAIL", G4(Num(c, "value")).c_str(), G4(Num(c, "limit")).c_str(),
                   Str(c, "unit").c_str());
@@ -224,7 +230,7 @@ std::string FailureText(const RunOutcome& o) {
   std::string out;
   if (o.summary.is_object() && o.summary.contains("criteria")) {
     for (const auto& c : o.summary["criteria"]) {
-      if (c.value("pass", true)) continue;
+      if (Flag(c, "pass", true)) continue;
       const std::string unit = Str(c, "unit");
       std::string t = Str(c, "name") + " = " + G4(Num(c, "value")) + " " + unit + " (limit " + G4(Num(c, "limit")) +
                       " " + unit + ")";

@@ -2,8 +2,10 @@
 #ifndef DLMSIM_CORE_ERROR_H_
 #define DLMSIM_CORE_ERROR_H_
 
+#include <cstddef>
 #include <stdexcept>
 #include <string>
+#include <string_view>
 
 namespace dlmsim {
 
@@ -17,6 +19,14 @@ class InputError : public std::runtime_error {
  public:
   explicit InputError(const std::string& what) : std::runtime_error(what) {}
 };
+
+// Outside text (a key, a value, a CSV field) as an error message shows it: control bytes
+// (C0, DEL, C1, U+2028/U+2029) and bytes that are not UTF-8 written as \xNN, so the message
+// stays one line whatever the input held; text longer than `max_bytes` is cut on a character
+// boundary and ends in "...". Every InputError that repeats outside text goes through this.
+std::string Printable(std::string_view text, std::size_t max_bytes = std::string_view::npos);
+// Printable(text) in single quotes: 'text'.
+std::string Quoted(std::string_view text, std::size_t max_bytes = std::string_view::npos);
 
 // A run that could not continue (divergence, simulator failure): exit 3.
 class RuntimeError : public std::runtime_error {

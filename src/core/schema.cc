@@ -7,6 +7,8 @@
 #include <set>
 #include <sstream>
 
+#include <yaml-cpp/eventhandler.h>
+
 #include "core/error.h"
 
 namespace dlmsim {
@@ -15,11 +17,7 @@ namespace {
 constexpr std::size_t kMaxFileBytes = 1 << 20;
 
 std::string Shown(const YAML::Node& n) {
-  if (n.IsScalar()) {
-    std::string s = n.Scalar();
-    if (s.size() > 40) s = s.substr(0, 40) + "...";
-    return "'" + s + "'";
-  }
+  if (n.IsScalar()) return Quoted(n.Scalar(), 40);
   if (n.IsSequence()) return "a list";
   if (n.IsMap()) return "a mapping";
   return "nothing";
@@ -111,6 +109,27 @@ std::string CheckText(const std::string& text) {
   return "";
 }
 
+// Records where the second document of a stream starts; ignores everything else.
+class SecondDocument : public YAML::EventHandler {
+ public:
+  void OnDocumentStart(const YAML::Mark& mark) override {
+    if (++documents_ == 2) mark_ = mark;
+  }
+  void OnDocumentEnd() override {}
+  void OnNull(const YAML::Mark&, YAML::anchor_t) override {}
+  void OnAlias(const YAML::Mark&, YAML::anchor_t) override {}
+  void OnScalar(const YAML::Mark&, const std::string&, YAML::anchor_t, const std::string&) override {}
+  void OnSequenceStart(const YAML::Mark&, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {}
+  void OnSequenceEnd() override {}
+  void OnMapStart(const YAML::Mark&, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {}
+  void OnMapEnd() override {}
+  const YAML::Mark& mark() const { return mark_; }
+
+ private:
+  int documents_ = 0;
+  YAML::Mark mark_ = YAML::Mark::null_mark();
+};
+
 }  // namespace
 
 std::string Where(const std::string& file, const YAML::Node& node) {
@@ -123,14 +142,29 @@ YAML::Node LoadYamlString(const std::string& text, const std::string& source) {
   const std::string bad = CheckText(text);
   if (!bad.empty()) throw InputError(source + ":" + bad);
   try {
-    std::vector<YAML::Node> docs = YAML::LoadAll(text);
-    if (docs.size() > 1) {
-      throw InputError(Where(source, docs[1]) + ": a second YAML document ('---'); a file holds one document");
+    // Not YAML::LoadAll: yaml-cpp 0.7's never returns, allocating without bound, when a ','
+    // stands at the top level (a file "," or "[a],": jbeder/yaml-cpp#1040, fixed upstream in
+    // 0.8.0 by #1319); the parser reports that ',' as the start of a document, forever. So:
+    // the first document, then one more step of the parser to see whether a second follows.
+    const YAML::Node root = YAML::Load(text);
+    std::istringstream in(text);
+    YAML::Parser parser(in);
+    SecondDocument second;
+    if (parser.HandleNextDocument(second) && parser.HandleNextDocument(second)) {
+      const YAML::Mark& m = second.mark();
+      const std::string at = source + ":" + std::to_string(m.line + 1);
+      const auto pos = static_cast<std::size_t>(m.pos);  // >= 0: the mark of a token
+      if (pos < text.size() && text[pos] == ',') {
+        throw InputError(at + ": YAML syntax error: ',' outside a [list] or {mapping}");
+      }
+      throw InputError(at + ": a second YAML document ('---' or '...'); a file holds one document");
     }
-    return docs.empty() ? YAML::Node() : docs[0];
+    return root;
   } catch (const YAML::Exception& e) {
     const int line = e.mark.line >= 0 ? e.mark.line + 1 : 0;
-    throw InputError(source + (line > 0 ? ":" + std::to_string(line) : "") + ": YAML syntax error: " + e.msg);
+    // yaml-cpp's messages can quote the input (e.g. an unknown escape character).
+    throw InputError(source + (line > 0 ? ":" + std::to_string(line) : "") +
+                     ": YAML syntax error: " + Printable(e.msg));
   }
 }
 
@@ -280,10 +314,10 @@ void Schema::Walk(const YAML::Node& node, const std::string& prefix, const std::
     if (!k.IsScalar()) throw InputError(Where(file, k) + ": keys must be plain strings");
     const std::string name = k.Scalar();
     if (name.find('.') != std::string::npos) {
-      throw InputError(Where(file, k) + ": key '" + name + "' contains '.'; nest it as a mapping instead");
+      throw InputError(Where(file, k) + ": key " + Quoted(name) + " contains '.'; nest it as a mapping instead");
     }
     const std::string key = prefix.empty() ? name : prefix + "." + name;
-    if (!seen.insert(name).second) throw InputError(Where(file, k) + ": " + key + ": duplicate key");
+    if (!seen.insert(name).second) throw InputError(Where(file, k) + ": " + Printable(key) + ": duplicate key");
     if (prefix.empty() && std::find(skip.begin(), skip.end(), name) != skip.end()) continue;
     const YAML::Node& v = kv.second;
     if (const SchemaField* f = Find(key)) {
@@ -308,7 +342,7 @@ void Schema::Walk(const YAML::Node& node, const std::string& prefix, const std::
     }
     for (const auto& n : skip) names.insert(n);
     for (const auto& n : names) valid += (valid.empty() ? "" : ", ") + n;
-    throw InputError(Where(file, k) + ": unknown key '" + key + "' (expected one of: " + valid + ")");
+    throw InputError(Where(file, k) + ": unknown key " + Quoted(key) + " (expected one of: " + valid + ")");
   }
 }
 
@@ -321,21 +355,21 @@ void Schema::ApplyDocument(const YAML::Node& root, const std::string& file,
 void Schema::ApplyOverride(const std::string& assignment) const {
   const auto eq = assignment.find('=');
   if (eq == std::string::npos || eq == 0) {
-    throw InputError("--set " + assignment + ": expected key=value");
+    throw InputError("--set " + Printable(assignment) + ": expected key=value");
   }
   const std::string key = assignment.substr(0, eq);
   const std::string value = assignment.substr(eq + 1);
   const SchemaField* f = Find(key);
   if (!f) {
     throw InputError(
-        "--set " + key + ": unknown key" +
+        "--set " + Printable(key) + ": unknown key" +
         (IsSection(key) ? " (it is a section; set one of its keys)" : " (not a key of this file's schema)"));
   }
   YAML::Node node;
   try {
     node = YAML::Load(value);
   } catch (const YAML::Exception& e) {
-    throw InputError("--set " + key + ": value is not valid YAML: " + e.msg);
+    throw InputError("--set " + key + ": value is not valid YAML: " + Printable(e.msg));
   }
   f->apply(node, "--set");
   NoteSource(key, "--set");

@@ -176,7 +176,7 @@ Factory MakeFactory() {
           std::string known;
           for (const auto& fld : k.fields()) known += (known.empty() ? "" : ", ") + fld.key.substr(7);
           throw InputError(
-              Where(file, kv.first) + ": unknown parameter '" + kv.first.Scalar() + "'" +
+              Where(file, kv.first) + ": unknown parameter " + Quoted(kv.first.Scalar()) +
               (known.empty() ? std::string(" (this behaviour takes none)") : " (expected one of: " + known + ")"));
         }
         f->apply(kv.second, Where(file, kv.second));
@@ -226,7 +226,7 @@ std::unique_ptr<Behaviour> MakeBehaviour(const std::string& name, const YAML::No
   }
   std::string known;
   for (const auto& e : Registry()) known += (known.empty() ? "" : ", ") + e.info.name;
-  throw InputError(where + ": behaviour: unknown behaviour '" + name + "' (expected one of: " + known + ")");
+  throw InputError(where + ": behaviour: unknown behaviour " + Quoted(name) + " (expected one of: " + known + ")");
 }
 
 }  // namespace dlmsim::pilot

@@ -20,37 +20,11 @@ constexpr int kColUs = 14, kColUy = 15, kColUa = 16;
 
 std::string HeaderHint() { return " (the header must be exactly: " + std::string(kTraceHeader) + ")"; }
 
-// A token as a message shows it: control bytes escaped and long tokens cut (on a UTF-8
-// boundary), so the message stays one readable line.
-std::string Shown(std::string_view s) {
-  constexpr std::size_t kMax = 40;
-  std::size_t n = s.size();
-  if (n > kMax) {
-    n = kMax;
-    while (n > 0 && (static_cast<unsigned char>(s[n]) & 0xC0) == 0x80) --n;
-  }
-  std::string out;
-  for (std::size_t i = 0; i < n; ++i) {
-    const unsigned char c = static_cast<unsigned char>(s[i]);
-    if (c < 0x20 || c == 0x7F) {
-      char buf[8];
-      std::snprintf(buf, sizeof(buf), "\\x%02X", c);
-      out += buf;
-    } else {
-      out += static_cast<char>(c);
-    }
-  }
-  if (n < s.size()) out += "...";
-  return out;
-}
-
-// Built by appending: GCC 12's -Wrestrict misfires on "literal" + std::string temporaries.
-std::string Quoted(std::string_view s) {
-  std::string q(1, '\'');
-  q += Shown(s);
-  q += '\'';
-  return q;
-}
+// A token as a message shows it (core/error.h): control bytes escaped and long tokens cut, so
+// the message stays one readable line.
+constexpr std::size_t kMaxShown = 40;
+std::string Shown(std::string_view s) { return Printable(s, kMaxShown); }
+std::string Quoted(std::string_view s) { return dlmsim::Quoted(s, kMaxShown); }
 
 // Shortest text that reads back as the same double.
 std::string Exact(double v) {

@@ -67,7 +67,7 @@ void CheckCamera(const mjModel* m, const std::string& camera, const std::string&
       throw InputError(source + ": the follow camera needs a body 'base_link'");
     }
   } else if (mj_name2id(m, mjOBJ_CAMERA, camera.c_str()) < 0) {
-    throw InputError("--camera: unknown camera '" + camera + "' (expected one of: " + CameraNames(m) + ")");
+    throw InputError("--camera: unknown camera " + Quoted(camera) + " (expected one of: " + CameraNames(m) + ")");
   }
 }
 

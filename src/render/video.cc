@@ -63,7 +63,7 @@ void ParseSize(const std::string& text, int* width, int* height) {
   if (x == std::string::npos || !ParseSide(text.substr(0, x), &w) || !ParseSide(text.substr(x + 1), &h) ||
       w < kMinSide || h < kMinSide || w > kMaxSide || h > kMaxSide || w % 2 || h % 2) {
     throw InputError("--size: expected WxH with even W and H in [" + std::to_string(kMinSide) + ", " +
-                     std::to_string(kMaxSide) + "], got '" + text + "'");
+                     std::to_string(kMaxSide) + "], got " + Quoted(text));
   }
   *width = w;
   *height = h;
@@ -72,7 +72,7 @@ void ParseSize(const std::string& text, int* width, int* height) {
 Preset ParsePreset(const std::string& text) {
   if (text == "quality") return Preset::kQuality;
   if (text == "preview") return Preset::kPreview;
-  throw InputError("--preset: expected quality or preview, got '" + text + "'");
+  throw InputError("--preset: expected quality or preview, got " + Quoted(text));
 }
 
 void CheckVideoOptions(const VideoOptions& o) {

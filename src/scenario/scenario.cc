@@ -102,8 +102,8 @@ Scenario LoadScenario(const std::string& path, const std::vector<std::string>& o
     }
     if (!found) {
       std::string where = schema.SourceOf("pilot");
-      throw InputError((where.empty() ? file : where) + ": pilot: no pilot file '" + s.pilot +
-                       "' (expected 'neutral' or a pilot YAML file)");
+      throw InputError((where.empty() ? file : where) + ": pilot: no pilot file " + Quoted(s.pilot) +
+                       " (expected 'neutral' or a pilot YAML file)");
     }
   }
   // The name becomes a directory under results/: keep it a plain file name.
@@ -112,8 +112,8 @@ Scenario LoadScenario(const std::string& path, const std::vector<std::string>& o
                        s.name.find("..") == std::string::npos;
   if (!name_ok) {
     std::string where = schema.SourceOf("name");
-    throw InputError((where.empty() ? file : where) + ": name: expected letters, digits, '_', '-' or '.', got '" +
-                     s.name + "'");
+    throw InputError((where.empty() ? file : where) + ": name: expected letters, digits, '_', '-' or '.', got " +
+                     Quoted(s.name));
   }
   return s;
 }

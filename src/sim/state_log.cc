@@ -105,7 +105,8 @@ StateFile ParseStateFile(const std::string& bytes, const std::string& source) {
                      std::to_string(h.frame_count) + " frames of " + std::to_string(per_frame) + " bytes");
   }
   f.frames.resize(h.frame_count * h.FrameDoubles());
-  std::memcpy(f.frames.data(), bytes.data() + kHeaderBytes, payload);
+  // No copy for zero frames: memcpy from/to the null data() of an empty vector is UB.
+  if (payload > 0) std::memcpy(f.frames.data(), bytes.data() + kHeaderBytes, payload);
   for (std::size_t i = 0; i < f.frames.size(); ++i) {
     if (!std::isfinite(f.frames[i])) {
       throw InputError(source + ": frame " + std::to_string(i / h.FrameDoubles()) + " holds a non-finite value");

@@ -14,6 +14,7 @@
 #include <functional>
 #include <limits>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <gmock/gmock.h>
@@ -400,6 +401,53 @@ TEST_F(SchemaTest, ApplyDocumentRejectsNonMappingRoot) {
   const Schema s = MakeSchema(&c);
   const std::string m = InputErrorOf([&] { s.ApplyDocument(LoadYamlString("- 1\n- 2\n", kSource), kSource); });
   EXPECT_THAT(m, StartsWith(std::string(kSource) + ":1: expected a YAML mapping"));
+}
+
+// --- one-line messages -------------------------------------------------------------------
+// A message repeats the user's key or value; whatever bytes those hold, it stays one line.
+
+// True when `m` is a non-empty message without a line break.
+bool OneLine(const std::string& m) { return !m.empty() && m.find_first_of("\r\n") == std::string::npos; }
+
+TEST_F(SchemaTest, UnknownKeyWithANewlineGivesAOneLineMessage) {
+  const std::string m = ApplyError("number: 1\n\"numb\\ner\": 2\n");
+  EXPECT_TRUE(OneLine(m)) << m;
+  EXPECT_THAT(m, StartsWith(std::string(kSource) + ":2: unknown key 'numb\\x0Aer'"));
+  // The fuzzer's finding: a CR inside a nested key of a pilot file.
+  const std::string cr = ApplyError("outer:\n  gain: 1\n  ga\rin: 2\n");
+  EXPECT_TRUE(OneLine(cr)) << cr;
+  EXPECT_THAT(cr, HasSubstr("unknown key 'outer.ga\\x0Din'"));
+}
+
+TEST_F(SchemaTest, KeysAndValuesWithControlBytesGiveOneLineMessages) {
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"\"a.\\nb\": 1\n", ":1: key 'a.\\x0Ab' contains '.'"},
+      {"number: 1\nouter: \"a\\rb\"\n", ":2: outer: expected a mapping of keys, got 'a\\x0Db'"},
+      {"number: \"1\\n2\"\n", ":1: number: expected a number in [-10, 10], got '1\\x0A2'"},
+      {"mode: \"fa\\u2028st\"\n", ":1: mode: expected one of slow fast, got 'fa\\xE2\\x80\\xA8st'"},
+      {"outer:\n  \"in\\tner\": {value: 1}\n", ":2: unknown key 'outer.in\\x09ner'"},
+  };
+  for (const auto& [text, expected] : cases) {
+    const std::string m = ApplyError(text);
+    EXPECT_TRUE(OneLine(m)) << m;
+    EXPECT_THAT(m, StartsWith(kSource + expected));
+  }
+}
+
+TEST_F(SchemaTest, OverrideWithControlBytesGivesOneLineMessages) {
+  Config c;
+  const Schema s = MakeSchema(&c);
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"num\nber=1", "--set num\\x0Aber: unknown key"},
+      {"number\r", "--set number\\x0D: expected key=value"},
+      {"text=\"a\\\x01\"", "--set text: value is not valid YAML: unknown escape character: \\x01"},
+      {"number=\"1\\n2\"", "--set: number: expected a number in [-10, 10], got '1\\x0A2'"},
+  };
+  for (const auto& [o, expected] : cases) {
+    const std::string m = InputErrorOf([&] { s.ApplyOverride(o); });
+    EXPECT_TRUE(OneLine(m)) << m;
+    EXPECT_THAT(m, StartsWith(expected));
+  }
 }
 
 // --- overrides ---------------------------------------------------------------------------

@@ -79,12 +79,19 @@ inline void WriteFile(const std::filesystem::path& path, const std::uint8_t* dat
 }
 
 // Runs `parse`; an InputError is the expected way to reject input. Any other exception is a
-// finding: it is named and the process aborts, so libFuzzer saves the input as a crash.
+// finding: it is named and the process aborts, so libFuzzer saves the input as a crash. So
+// is an InputError whose message is empty or more than one line (DESIGN.md §5: "a one-line
+// error that names the file, the line or key").
 template <typename F>
 void ExpectValueOrInputError(F&& parse) {
   try {
     parse();
-  } catch (const InputError&) {
+  } catch (const InputError& e) {
+    const std::string message = e.what();
+    if (message.empty() || message.find_first_of("\r\n") != std::string::npos) {
+      std::fprintf(stderr, "fuzz: InputError message is not one line: \"%s\"\n", message.c_str());
+      std::abort();
+    }
   } catch (const std::exception& e) {
     std::fprintf(stderr, "fuzz: parser threw %s (expected a value or dlmsim::InputError): %s\n", typeid(e).name(),
                  e.what());
