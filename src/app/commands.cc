@@ -10,6 +10,7 @@
 #include <mujoco/mujoco.h>
 #include <nlohmann/json.hpp>
 
+#include "batch/plan.h"
 #include "control/cart_pole.h"
 #include "control/robot_controller.h"
 #include "core/error.h"
@@ -223,7 +224,8 @@ int GainsCommand(const GainsOptions& o) {
 }
 
 int ValidateCommand(const std::vector<std::string>& files) {
-  // A trace is a .csv; a YAML file with `phases:` is a pilot; any other YAML a scenario.
+  // A trace is a .csv; a YAML file with `phases:` is a pilot, one with `runs:`, `grid:` or
+  // `scenarios:` a batch; any other YAML a scenario.
   int bad = 0;
   for (const auto& f : files) {
     try {
@@ -236,6 +238,10 @@ int ValidateCommand(const std::vector<std::string>& files) {
         if (root["phases"]) {
           const pilot::PilotSpec p = pilot::LoadPilotFile(f);
           kind = "pilot, " + std::to_string(p.phases.size()) + " phases";
+        } else if (batch::IsBatchFile(f)) {
+          // Expanding loads every run's scenario with its overrides: all of it is checked.
+          const batch::Plan plan = batch::ExpandPlan({f}, {});
+          kind = "batch, " + std::to_string(plan.runs.size()) + " runs";
         } else {
           scenario::LoadScenario(f, {});
           kind = "scenario";

@@ -341,6 +341,19 @@ TEST_F(CliTest, ValidateChecksEveryFile) {
   EXPECT_THAT(r.err, HasSubstr(dir_ + "/missing.yaml: cannot open"));
 }
 
+TEST_F(CliTest, ValidateExpandsBatchFiles) {
+  const Outcome ok = Run({"validate", "scenarios/batches/box_sweep.yaml"}, kSourceDir);
+  EXPECT_EQ(ok.code, 0) << ok.err;
+  EXPECT_THAT(ok.out, HasSubstr("scenarios/batches/box_sweep.yaml: ok (batch, 120 runs)"));
+  // A grid value out of its key's range is caught without running anything.
+  const std::string bad =
+      WriteFile("bad_batch.yaml", "scenarios: [" + kShipped + "]\ngrid:\n  world.box.mass_kg: [5.0, -1.0]\n");
+  const Outcome r = Run({"validate", bad});
+  EXPECT_EQ(r.code, kExitInput);
+  EXPECT_EQ(CountLines(r.err), 1) << r.err;
+  EXPECT_THAT(r.err, HasSubstr("world.box.mass_kg"));
+}
+
 TEST_F(CliTest, ValidateWithoutFilesExits2) { EXPECT_EQ(Run({"validate"}).code, kExitInput); }
 
 // --- gains -------------------------------------------------------------------------------
