@@ -1,6 +1,7 @@
 // Plant: sensor read-out matches the simulated state, commands are clamped to motor limits,
 // and the tactile hands report contact on the face that touches.
 #include <cmath>
+#include <fstream>
 
 #include <gtest/gtest.h>
 
@@ -121,6 +122,23 @@ TEST(PlantTest, MissingModelPartsAreNamed) {
     EXPECT_NE(std::string(e.what()).find("base_link"), std::string::npos) << e.what();
   }
   EXPECT_THROW(LoadModel("/nonexistent/model.xml"), InputError);
+}
+
+TEST(PlantTest, AModelMuJoCoRejectsIsAnInputErrorWithItsMessageAndTheFile) {
+  const std::string path = ::testing::TempDir() + "/plant_test_bad.xml";
+  {
+    std::ofstream out(path);
+    out << "<mujoco><worldbody><geom type=\"sphere\" size=\"-1\"/></worldbody>\n";  // unclosed
+  }
+  try {
+    LoadModel(path);
+    FAIL() << "expected InputError";
+  } catch (const InputError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find(path), std::string::npos) << what;
+    EXPECT_NE(what.find("MuJoCo rejected the model"), std::string::npos) << what;
+    EXPECT_GT(what.size(), path.size() + 30) << "MuJoCo's own message is missing: " << what;
+  }
 }
 
 }  // namespace
