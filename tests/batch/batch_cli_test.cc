@@ -73,7 +73,8 @@ class BatchCliTest : public ::testing::Test {
   std::string dir_;
 };
 
-std::string Xsd() { return kSourceDir + "/../shared/junit.xsd"; }
+// The Ant JUnit schema (Apache-2.0, see its header), kept beside the test so the check always runs.
+std::string Xsd() { return kSourceDir + "/tests/batch/junit.xsd"; }
 
 int Xmllint(const std::string& file, std::string* log) {
   const std::string cmd = "xmllint --noout --schema '" + Xsd() + "' '" + file + "' 2>&1";
@@ -130,7 +131,7 @@ TEST_F(BatchCliTest, CrashIsAnErrorOthersPassAndJunitValidates) {
   const auto csv = ParseCsv(ReadAll(out + "/batch.csv"));
   ASSERT_EQ(csv.size(), 7u);
   EXPECT_THAT(csv[0], ::testing::IsSupersetOf({"id", "verdict", "drift", "push_excursion_m", "seed"}));
-  if (!fs::exists(Xsd())) GTEST_SKIP() << "no " << Xsd();
+  ASSERT_TRUE(fs::exists(Xsd())) << "no " << Xsd();
   std::string log;
   EXPECT_EQ(Xmllint(out + "/junit.xml", &log), 0) << log;
 }
