@@ -148,8 +148,8 @@ int BatchCommand(const BatchOptions& o) {
   cfg.timeout_s = o.timeout_s > 0.0 ? o.timeout_s : plan.timeout_s > 0.0 ? plan.timeout_s : kDefaultTimeoutS;
 
   std::vector<RunOutcome> outcomes(runs.size());
-  std::vector<const RunSpec*> todo;
-  std::vector<std::size_t> todo_slots;
+  std::vector<const RunSpec*> pending;
+  std::vector<std::size_t> pending_slots;
   std::vector<const RunSpec*> all;
   for (const auto& r : runs) all.push_back(&r);
   RemoveStaleTempDirs(out_dir, all);
@@ -166,29 +166,29 @@ int BatchCommand(const BatchOptions& o) {
         continue;
       }
     }
-    todo.push_back(&runs[i]);
-    todo_slots.push_back(i);
+    pending.push_back(&runs[i]);
+    pending_slots.push_back(i);
   }
-  cfg.jobs = std::max(1, std::min<int>(o.jobs > 0 ? o.jobs : AvailableCpus(), static_cast<int>(todo.size())));
+  cfg.jobs = std::max(1, std::min<int>(o.jobs > 0 ? o.jobs : AvailableCpus(), static_cast<int>(pending.size())));
 
   std::printf("dlmsim batch %s: %zu runs", plan.name.c_str(), runs.size());
   if (shard) std::printf(" (shard %d/%d of %zu)", shard->index, shard->count, plan.runs.size());
   std::printf(", %d worker%s, results in %s\n", cfg.jobs, cfg.jobs == 1 ? "" : "s", out_dir.c_str());
-  if (o.resume) std::printf("resume: %d complete, %zu to run\n", resumed, todo.size());
+  if (o.resume) std::printf("resume: %d complete, %zu to run\n", resumed, pending.size());
   std::fflush(stdout);
 
   Progress progress(static_cast<int>(runs.size()), cfg.jobs, tty, stdout);
   for (const auto& r : resumed_outcomes) progress.Resumed(r);
   std::vector<RunOutcome> fresh;
-  const RunnerStats stats = RunWorkers(todo, cfg, &progress, &fresh);
+  const RunnerStats stats = RunWorkers(pending, cfg, &progress, &fresh);
   progress.Close();
-  for (std::size_t k = 0; k < todo.size(); ++k) outcomes[todo_slots[k]] = std::move(fresh[k]);
+  for (std::size_t k = 0; k < pending.size(); ++k) outcomes[pending_slots[k]] = std::move(fresh[k]);
 
   const BatchHeader header{&plan, shard};
   WriteAggregates(header, runs, outcomes, out_dir, o.junit);
   std::printf("%s", GroupTable(runs, outcomes).c_str());
   std::printf("%s%s\n", Summary(outcomes).c_str(), stats.interrupted ? " (interrupted)" : "");
-  if (!todo.empty()) std::printf("peak worker memory: %.1f MiB (max RSS)\n", stats.peak_rss_kb / 1024.0);
+  if (!pending.empty()) std::printf("peak worker memory: %.1f MiB (max RSS)\n", stats.peak_rss_kb / 1024.0);
   std::printf("results: %s/batch.json\n", out_dir.c_str());
   if (!o.junit.empty()) std::printf("junit: %s\n", o.junit.c_str());
   std::fflush(stdout);

@@ -104,10 +104,10 @@ void RemoveStaleTempDirs(const std::string& out_dir, const std::vector<const Run
   }
 }
 
-RunnerStats RunWorkers(const std::vector<const RunSpec*>& todo, const RunnerConfig& cfg, Progress* progress,
+RunnerStats RunWorkers(const std::vector<const RunSpec*>& pending, const RunnerConfig& cfg, Progress* progress,
                        std::vector<RunOutcome>* outcomes) {
   RunnerStats stats;
-  outcomes->assign(todo.size(), RunOutcome{});
+  outcomes->assign(pending.size(), RunOutcome{});
 
   // Signals arrive through a signalfd; they stay blocked until the process exits, so an
   // interrupt while the aggregates are written cannot lose them.
@@ -130,12 +130,12 @@ RunnerStats RunWorkers(const std::vector<const RunSpec*>& todo, const RunnerConf
     o.verdict = "error";
     o.error_type = type;
     o.reason = reason;
-    progress->Started(*todo[slot]);
-    progress->Finished(*todo[slot], o);
+    progress->Started(*pending[slot]);
+    progress->Finished(*pending[slot], o);
   };
 
   auto start = [&](std::size_t slot) {
-    const RunSpec& r = *todo[slot];
+    const RunSpec& r = *pending[slot];
     Active a;
     a.slot = slot;
     a.spec = &r;
@@ -253,7 +253,7 @@ RunnerStats RunWorkers(const std::vector<const RunSpec*>& todo, const RunnerConf
   };
 
   while (true) {
-    while (!stopping && next < todo.size() && static_cast<int>(active.size()) < cfg.jobs) start(next++);
+    while (!stopping && next < pending.size() && static_cast<int>(active.size()) < cfg.jobs) start(next++);
     if (active.empty()) break;
 
     pollfd p{sfd, POLLIN, 0};
@@ -297,7 +297,7 @@ RunnerStats RunWorkers(const std::vector<const RunSpec*>& todo, const RunnerConf
     }
     progress->Tick();
   }
-  for (std::size_t i = next; i < todo.size(); ++i) {
+  for (std::size_t i = next; i < pending.size(); ++i) {
     RunOutcome& o = (*outcomes)[i];
     o.verdict = "skipped";
     o.reason = "the batch was interrupted before this run started";

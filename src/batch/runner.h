@@ -30,9 +30,9 @@ struct RunnerStats {
 
 class Progress;
 
-// Runs `todo` (pointers into the plan) and stores each outcome at outcomes[position in todo].
+// Runs `pending` (pointers into the plan) and stores each outcome at outcomes[position in pending].
 // Runs never started because of an interrupt get verdict "skipped".
-RunnerStats RunWorkers(const std::vector<const RunSpec*>& todo, const RunnerConfig& cfg, Progress* progress,
+RunnerStats RunWorkers(const std::vector<const RunSpec*>& pending, const RunnerConfig& cfg, Progress* progress,
                        std::vector<RunOutcome>* outcomes);
 
 // The name a run is written under while its worker runs.
