@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include "scenario/scenario.h"
+#include "sim/run_helpers.h"
 #include "sim/simulation.h"
 #include "test_paths.h"
 
@@ -15,22 +16,8 @@ scenario::Scenario Load(const std::vector<std::string>& overrides) {
   return scenario::LoadScenario(dlmsim::testing::SourceDir() + "/scenarios/station_keeping.yaml", overrides);
 }
 
-double Metric(const RunResult& r, const std::string& name) {
-  for (const auto& [k, v] : r.report.metrics) {
-    if (k == name) return v;
-  }
-  ADD_FAILURE() << "no metric " << name;
-  return NAN;
-}
-
-const scenario::Criterion& Crit(const RunResult& r, const std::string& name) {
-  for (const auto& c : r.report.criteria) {
-    if (c.name == name) return c;
-  }
-  static scenario::Criterion none;
-  ADD_FAILURE() << "no criterion " << name;
-  return none;
-}
+using run_helpers::Crit;
+using run_helpers::Metric;
 
 TEST(BalanceTest, StationKeepingPassesAndRejectsThePush) {
   Simulation sim(Load({}), DefaultPaths());

@@ -8,38 +8,16 @@
 #include "control/robot_controller.h"
 #include "hmi/operator_pendulum.h"
 #include "scenario/scenario.h"
+#include "sim/run_helpers.h"
 #include "sim/simulation.h"
 #include "test_paths.h"
 
 namespace dlmsim::sim {
 namespace {
 
-RunResult RunScenario(const std::string& name, const std::vector<std::string>& overrides = {},
-                      std::string* log_csv = nullptr) {
-  const scenario::Scenario s =
-      scenario::LoadScenario(dlmsim::testing::SourceDir() + "/scenarios/" + name + ".yaml", overrides);
-  Simulation sim(s, DefaultPaths());
-  RunResult r = sim.Run();
-  if (log_csv) *log_csv = sim.log().ToCsv();
-  return r;
-}
-
-const scenario::Criterion& Crit(const RunResult& r, const std::string& name) {
-  for (const auto& c : r.report.criteria) {
-    if (c.name == name) return c;
-  }
-  static scenario::Criterion none;
-  ADD_FAILURE() << "no criterion " << name;
-  return none;
-}
-
-double Metric(const RunResult& r, const std::string& name) {
-  for (const auto& [k, v] : r.report.metrics) {
-    if (k == name) return v;
-  }
-  ADD_FAILURE() << "no metric " << name;
-  return NAN;
-}
+using run_helpers::Crit;
+using run_helpers::Metric;
+using run_helpers::RunScenario;
 
 TEST(TelelocomotionTest, VelocityModeKeepsStationAndDcmModeDrifts) {
   const RunResult p = RunScenario("station_keeping_P");

@@ -3,35 +3,16 @@
 // operator is told about the contact (Eq. 25) follows what MuJoCo says happened.
 #include <gtest/gtest.h>
 
-#include "scenario/scenario.h"
-#include "sim/simulation.h"
-#include "test_paths.h"
+#include "sim/run_helpers.h"
 
 namespace dlmsim::sim {
 namespace {
 
+using run_helpers::Crit;
+using run_helpers::Metric;
+
 RunResult RunBoxPush(const std::vector<std::string>& overrides = {}) {
-  const scenario::Scenario s =
-      scenario::LoadScenario(dlmsim::testing::SourceDir() + "/scenarios/box_push.yaml", overrides);
-  Simulation sim(s, DefaultPaths());
-  return sim.Run();
-}
-
-const scenario::Criterion& Crit(const RunResult& r, const std::string& name) {
-  for (const auto& c : r.report.criteria) {
-    if (c.name == name) return c;
-  }
-  static scenario::Criterion none;
-  ADD_FAILURE() << "no criterion " << name;
-  return none;
-}
-
-double Metric(const RunResult& r, const std::string& name) {
-  for (const auto& [k, v] : r.report.metrics) {
-    if (k == name) return v;
-  }
-  ADD_FAILURE() << "no metric " << name;
-  return 0.0;
+  return run_helpers::RunScenario("box_push", overrides);
 }
 
 TEST(TelemanipulationTest, EstimatedContactMomentFollowsTheTruthWhilePushing) {
