@@ -191,12 +191,14 @@ void LiftBox::Declare(Schema* k, LiftBox* b) {
 void LiftBox::Start(const Observation& o) {
   yaw_cmd_ = o.self.phi_h_rad;
   bias_rad_ = 0.0;
+  last_t_ = o.time_s;
 }
 
 void LiftBox::Act(const Observation& o, double t, Intent* in) {
   // Up over ramp_s, held, then down again over ramp_s.
   const double up = ramp_s_ > 0.0 ? std::clamp(std::min(t, 2.0 * ramp_s_ + hold_s_ - t) / ramp_s_, 0.0, 1.0) : 1.0;
-  bias_rad_ = std::clamp(bias_rad_ + adapt_per_s_ * (lean_rad_ - o.self.theta_h_rad) * 0.001, -0.3, 0.3);
+  const double dt = StepDt(o.time_s, &last_t_);
+  bias_rad_ = std::clamp(bias_rad_ + adapt_per_s_ * (lean_rad_ - o.self.theta_h_rad) * dt, -0.3, 0.3);
   in->lean_rad = lean_rad_ + bias_rad_;
   in->yaw_rad = yaw_cmd_;
   posture_.Apply(0.0, up * lift_m_, 1.0, in);

@@ -69,7 +69,7 @@ class LiftBox final : public Behaviour {
  private:
   PushPosture posture_;
   double lift_m_ = 0.12, ramp_s_ = 0.4, hold_s_ = 1.0, lean_rad_ = 0.1, adapt_per_s_ = 1.0;
-  double yaw_cmd_ = 0.0, bias_rad_ = 0.0;
+  double yaw_cmd_ = 0.0, bias_rad_ = 0.0, last_t_ = 0.0;
 };
 
 }  // namespace dlmsim::pilot

@@ -526,6 +526,7 @@ void BoxPushGrader::Observe(const StepView& v) {
   m_true_ += alpha * (moment_z - m_true_);
   const double m = m_est_, t = m_true_;
   ++contact_n_;
+  contact_time_s_ += v.m->opt.timestep;
   sm_ += m;
   st_ += t;
   smm_ += m * m;
@@ -574,7 +575,7 @@ void BoxPushGrader::Finish(const control::RobotController&, GradeReport* r) {
   r->criteria.push_back(fid);
   r->metrics.emplace_back("box_travel_m", box_travel_m_);
   r->metrics.emplace_back("box_turn_deg", turn_deg);
-  r->metrics.emplace_back("contact_time_s", n * 0.001);
+  r->metrics.emplace_back("contact_time_s", contact_time_s_);
   r->metrics.emplace_back("moment_correlation", corr);
   r->metrics.emplace_back("hand_force_error_rms_fraction", rel);
   r->metrics.emplace_back("peak_hand_force_n", peak_hand_force_n_);

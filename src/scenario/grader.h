@@ -171,6 +171,7 @@ class BoxPushGrader final : public Grader {
   // Fidelity accumulators over the steps with true hand contact: moment correlation sums
   // and hand-force error energy.
   long contact_n_ = 0;
+  double contact_time_s_ = 0.0;
   double sm_ = 0.0, st_ = 0.0, smm_ = 0.0, stt_ = 0.0, smt_ = 0.0;
   double force_err2_ = 0.0, force2_ = 0.0;
   double peak_hand_force_n_ = 0.0, peak_true_moment_nm_ = 0.0;
