@@ -1,7 +1,12 @@
 <!-- Collaborative-carry world: floor, a light bar (< 1 kg), the collaborator's hand (a mocap
-     body coupled to the far end of the bar by a soft weld: a human arm's impedance), and the
-     robot. The robot-hand latches are welds that start inactive and are switched on when the
-     hands come within capture distance (m->eq_active in MuJoCo 2.2.2). -->
+     body at the far end of the bar) and the robot. The collaborator's arm impedance is an
+     explicit spring-damper between the mocap hand and the bar's far end (src/scenario/carry.cc),
+     not a soft weld: MuJoCo's soft-constraint stiffness scales with the effective mass it acts
+     on, so a weld would turn some 15x stiffer the moment the 12.6 kg robot latches on, while a
+     human arm's impedance does not depend on what the bar is attached to. The robot-hand
+     latches start inactive and are switched on when both hands come within capture distance
+     of their handles (m->eq_active in MuJoCo 2.2.2; each run has its own mjModel copy). The
+     bar pose and height are set per scenario (world.bar.*). -->
 <mujoco model="dlmsim_carry">
   <compiler angle="radian" autolimits="true"/>
   <option timestep="0.001" integrator="Euler" cone="pyramidal"/>
@@ -25,8 +30,11 @@
     <geom name="floor" class="world" type="plane" size="0 0 0.05" material="floor" friction="0.8 0.005 0.0001"/>
     <camera name="overview" pos="-2.0 -3.5 3.0" xyaxes="0.87 -0.5 0 0.28 0.48 0.83"/>
     <camera name="top" pos="1.0 0 7" xyaxes="1 0 0 0 1 0"/>
-    <!-- Bar: 1.2 m along x, 0.8 kg, held at hand height; its near end has two handles for
-         the robot's hands, its far end is held by the collaborator. -->
+    <!-- Bar: 1.2 m along x, 0.8 kg; its near end has two handles for the robot's hands, its
+         far end is held by the collaborator. Height 0.3 m: the shoulders are 0.55 m above the
+         floor and an arm reaches 0.344 m, so a handle 0.25 m below the shoulder and 0.2 m ahead
+         (0.32 m away) is within reach with the elbow still bent; handles 0.24 m apart sit just
+         inside the 0.27 m shoulder spacing, so both arms reach straight ahead. -->
     <body name="bar" pos="0.85 0 0.3">
       <freejoint name="bar_root"/>
       <geom name="bar_geom" type="capsule" size="0.02 0.6" quat="0.70710678 0 0.70710678 0" mass="0.6" rgba="0.8 0.8 0.2 1" contype="0" conaffinity="0"/>
@@ -41,9 +49,12 @@
     </body>
   </worldbody>
   <equality>
-    <!-- Soft weld: the collaborator's arm impedance (solref timeconst 0.05 s, damping ratio 1). -->
-    <weld name="collaborator_grip" body1="collaborator_hand" body2="bar" relpose="-0.6 0 0 1 0 0 0" solref="0.05 1" active="true"/>
-    <weld name="latch_left" body1="l_hand" body2="bar" relpose="0.55 -0.12 0 1 0 0 0" solref="0.02 1" active="false"/>
-    <weld name="latch_right" body1="r_hand" body2="bar" relpose="0.55 0.12 0 1 0 0 0" solref="0.02 1" active="false"/>
+    <!-- Latches: a hand closed on a handle, a ball joint at the hand's centre (connect, not a
+         weld: the 4-DOF arms cannot servo the hand's orientation, so a weld would make each
+         wrist carry bar moments no controller knows of and over-constrain the closed chain
+         through both hands). The bar-side anchor (eq_data[3..5]) is set when the latch closes,
+         to where the hand is on the bar then, so closing does not snap. -->
+    <connect name="latch_left" body1="l_hand" body2="bar" anchor="0 0 0" solref="0.02 1" active="false"/>
+    <connect name="latch_right" body1="r_hand" body2="bar" anchor="0 0 0" solref="0.02 1" active="false"/>
   </equality>
 </mujoco>

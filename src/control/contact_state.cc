@@ -33,8 +33,10 @@ void ContactState::Reset(ContactMode mode) {
   candidate_since_s_ = 0.0;
 }
 
-void ContactState::Update(double t_s, const std::array<std::array<double, kTouchAxes>, kArms>& touch_n) {
-  const ContactMode raw = ContactModeOf(HandTouching(p_, touch_n[0]), HandTouching(p_, touch_n[1]));
+void ContactState::Update(double t_s, const std::array<std::array<double, kTouchAxes>, kArms>& touch_n,
+                          const std::array<bool, kArms>& grip_closed) {
+  const ContactMode raw =
+      ContactModeOf(grip_closed[0] || HandTouching(p_, touch_n[0]), grip_closed[1] || HandTouching(p_, touch_n[1]));
   if (raw != candidate_) {  // a new candidate (or a flicker back): the dwell starts over
     candidate_ = raw;
     candidate_since_s_ = t_s;

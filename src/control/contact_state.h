@@ -35,8 +35,10 @@ class ContactState {
 
   void Reset(ContactMode mode = ContactMode::kNone);
   // Once per control step, with the sensors' time stamp (s).
-  void Update(const RobotSensors& s) { Update(s.time_s, s.touch_n); }
-  void Update(double t_s, const std::array<std::array<double, kTouchAxes>, kArms>& touch_n);
+  // A hand whose grip is closed (RobotSensors::grip_closed) is in contact whatever its faces read.
+  void Update(const RobotSensors& s) { Update(s.time_s, s.touch_n, s.grip_closed); }
+  void Update(double t_s, const std::array<std::array<double, kTouchAxes>, kArms>& touch_n,
+              const std::array<bool, kArms>& grip_closed = {});
 
   ContactMode mode() const { return mode_; }
   ContactMode candidate() const { return candidate_; }  // the raw state, possibly still dwelling

@@ -34,6 +34,8 @@ struct RobotSensors {
   std::array<std::array<double, kArmJoints>, kArms> arm_torque_nm{};
   // Tactile hand readings: normal force on the faces sensing along x, y, z, N.
   std::array<std::array<double, kTouchAxes>, kArms> touch_n{};
+  // The hand's grip (latch) is closed on a handle: a gripper reports that as a switch.
+  std::array<bool, kArms> grip_closed{};
 };
 
 // Motor torques the controller asks for; the plant clamps them to the motor limits.

@@ -27,6 +27,14 @@ struct Observation {
   double box_half_x_m = 0.0, box_half_y_m = 0.0;  // the box's footprint, as seen (0: no box)
   // The robot's hands (world frame, m), as seen on the first-person view.
   std::array<std::array<double, 3>, kArms> hand_m{};
+  // Collaborative carry (has_bar false without one): the bar's handles and centre, its yaw,
+  // the collaborator's hand (world, m), as seen; `latched` is the grip closing on the
+  // handles, which the operator sees and feels.
+  bool has_bar = false;
+  std::array<std::array<double, 3>, kArms> handle_m{};
+  std::array<double, 3> bar_centre_m{}, collaborator_hand_m{};
+  double bar_yaw_rad = 0.0;
+  bool latched = false;
   HmiSample self;               // own body state as the HMI measures it (proprioception)
   double haptic_force_n = 0.0;  // felt at the torso
   double haptic_moment_nm = 0.0;

@@ -60,6 +60,7 @@ RobotIndex ResolveRobot(const mjModel* m, const std::string& source) {
     }
     const std::string hand = kHandLinks[a];
     ix.hand_body[a] = Require(m, mjOBJ_BODY, hand, "body", source);
+    ix.latch_eq[a] = mj_name2id(m, mjOBJ_EQUALITY, kLatchNames[a]);
     const char* axes[kTouchAxes] = {"x", "y", "z"};
     for (int t = 0; t < kTouchAxes; ++t) ix.touch[a][t] = SensorAdr(m, hand + "_touch_" + axes[t], source);
   }
@@ -130,6 +131,7 @@ void Plant::ReadSensors(RobotSensors* out) const {
       out->arm_torque_nm[a][k] = s[index_.arm_torque[a][k]];
     }
     for (int t = 0; t < kTouchAxes; ++t) out->touch_n[a][t] = s[index_.touch[a][t]];
+    out->grip_closed[a] = index_.latch_eq[a] >= 0 && model_->eq_active[index_.latch_eq[a]];
   }
 }
 

@@ -46,6 +46,7 @@ struct RobotIndex {
   std::array<double, 2> wheel_limit_nm{};
   std::array<std::array<double, kArmJoints>, kArms> arm_limit_nm{};
   std::array<int, kArms> hand_body{};
+  std::array<int, kArms> latch_eq{-1, -1};  // the hands' grip constraints, where a scene has them
 };
 
 // Names the plant requires in a model; a missing one is an InputError naming it.
@@ -55,6 +56,8 @@ inline constexpr std::array<std::array<const char*, kArmJoints>, kArms> kArmJoin
     {"r_shoulder_yaw", "r_shoulder_roll", "r_shoulder_pitch", "r_elbow"},
 }};
 inline constexpr std::array<const char*, kArms> kHandLinks = {"l_hand", "r_hand"};
+// Optional: equality constraints that close a hand's grip (the carry scene's latches).
+inline constexpr std::array<const char*, kArms> kLatchNames = {"latch_left", "latch_right"};
 
 RobotIndex ResolveRobot(const mjModel* m, const std::string& source);
 

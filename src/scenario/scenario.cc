@@ -10,7 +10,9 @@ Schema ScenarioSchema(Scenario* s) {
   Schema k;
   k.String("name", &s->name);
   k.String("description", &s->description);
-  k.Enum("task", &s->task, {"station_keeping", "velocity_tracking", "turn_in_place", "dcm_push", "box_push"});
+  k.Enum(
+      "task", &s->task,
+      {"station_keeping", "velocity_tracking", "turn_in_place", "dcm_push", "box_push", "hrc_follower", "hrc_leader"});
   k.Number("duration_s", &s->duration_s, 0.01, 3600.0);
   k.Unsigned("seed", &s->seed);
   k.Enum("world.scene", &s->scene, {"box", "carry"});
@@ -21,6 +23,26 @@ Schema ScenarioSchema(Scenario* s) {
   k.Vec3("world.slot.pose", &s->slot_pose, -1e3, 1e3);
   k.Vec3("world.obstacle.pose", &s->obstacle_pose, -1e3, 1e3);
   k.Vec3("world.wall.pose", &s->wall_pose, -1e3, 1e3);
+  k.Vec3("world.bar.pose", &s->bar.pose, -1e3, 1e3);
+  k.Number("world.bar.height_m", &s->bar.height_m, 0.05, 1.5);
+  k.Number("world.bar.mass_kg", &s->bar.mass_kg, 0.05, 5.0);
+  k.Number("world.bar.capture_m", &s->bar.capture_m, 0.0, 0.3);
+  k.Number("world.bar.release_m", &s->bar.release_m, 0.001, 1.0);
+  auto& c = s->collaborator;
+  k.Enum("world.collaborator.mode", &c.mode, {"lead", "follow"});
+  k.Number("world.collaborator.stiffness_n_m", &c.stiffness_n_m, 1.0, 1e4);
+  k.Number("world.collaborator.damping_n_s_m", &c.damping_n_s_m, 0.0, 1e3);
+  k.Number("world.collaborator.rot_stiffness_nm_rad", &c.rot_stiffness_nm_rad, 0.0, 1e3);
+  k.Number("world.collaborator.rot_damping_nm_s_rad", &c.rot_damping_nm_s_rad, 0.0, 10.0);
+  k.Number("world.collaborator.handover_s", &c.handover_s, 0.0, 60.0);
+  k.Number("world.collaborator.wait_s", &c.wait_s, 0.0, 3600.0);
+  k.Number("world.collaborator.forward_m", &c.forward_m, -3.0, 3.0);
+  k.Number("world.collaborator.move_s", &c.move_s, 0.1, 60.0);
+  k.Number("world.collaborator.rotate_deg", &c.rotate_deg, -60.0, 60.0);
+  k.Number("world.collaborator.rotate_s", &c.rotate_s, 0.1, 60.0);
+  k.Number("world.collaborator.pause_s", &c.pause_s, 0.0, 60.0);
+  k.Number("world.collaborator.admittance_n_s_m", &c.admittance_n_s_m, 1.0, 1e4);
+  k.Number("world.collaborator.rot_admittance_nm_s_rad", &c.rot_admittance_nm_s_rad, 0.01, 1e3);
   k.Number("link.delay_ms", &s->link.delay_ms, 0.0, 2000.0);
   k.Number("link.jitter_ms", &s->link.jitter_ms, 0.0, 1000.0);
   k.Number("link.loss", &s->link.loss, 0.0, 1.0);
@@ -56,6 +78,13 @@ Schema ScenarioSchema(Scenario* s) {
   k.Number("grading.box_turn_deg", &s->grading.box_turn_deg, 0.0, 360.0);
   k.Number("grading.fidelity_r", &s->grading.fidelity_r, -1.0, 1.0);
   k.Number("grading.fidelity_force_rms", &s->grading.fidelity_force_rms, 0.0, 10.0);
+  k.Number("grading.interaction_peak_n", &s->grading.interaction_peak_n, 0.0, 1e4);
+  k.Number("grading.interaction_rms_n", &s->grading.interaction_rms_n, 0.0, 1e4);
+  k.Number("grading.follow_corr", &s->grading.follow_corr, -1.0, 1.0);
+  k.Number("grading.latch_by_s", &s->grading.latch_by_s, 0.0, 3600.0);
+  k.Number("grading.arc_radius_m", &s->grading.arc_radius_m, 0.1, 100.0);
+  k.Number("grading.arc_deg", &s->grading.arc_deg, -360.0, 360.0);
+  k.Number("grading.path_rms_m", &s->grading.path_rms_m, 0.0, 100.0);
   k.Number("video.rate_hz", &s->video_rate_hz, 1.0, 1000.0);
   k.Bool("controller.apply_switch_resets", &s->apply_switch_resets);
   k.Number("controller.watchdog_s", &s->watchdog_s, 0.005, 10.0);

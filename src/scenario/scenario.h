@@ -19,6 +19,37 @@ struct BoxSettings {
   std::array<double, 3> pose{0.7, 0.0, 0.0};  // x, y, yaw_deg
 };
 
+// Collaborative carry (paper §V-B, scene "carry"): the bar and how the robot's hands latch.
+struct BarSettings {
+  std::array<double, 3> pose{0.85, 0.0, 0.0};  // centre x, y (m) and yaw (deg); the handles face the robot
+  double height_m = 0.30;                      // centre height above the floor
+  double mass_kg = 0.8;                        // under 1 kg in the paper; inertia scales with it
+  double capture_m = 0.04;                     // both hands this close to their handles: the latches close
+  double release_m = 0.06;                     // a hand pulled this far from its grip point lets go
+};
+
+// The human collaborator at the bar's far end: a mocap hand coupled to the bar by a
+// spring–damper (the arm's impedance). "lead": walks a scripted trajectory once the robot
+// has latched; "follow": the hand moves with the force it feels (admittance).
+struct CollaboratorSettings {
+  std::string mode = "lead";
+  double stiffness_n_m = 300.0;  // hand–bar translational impedance (a relaxed human arm)
+  double damping_n_s_m = 30.0;
+  double rot_stiffness_nm_rad = 15.0;  // wrist
+  double rot_damping_nm_s_rad = 0.4;
+  double handover_s = 1.0;  // after the latch: the robot takes its share of the bar's weight over this
+  // lead: forward then back along the bar's axis, then the bar rotated +angle, −angle, 0 about the robot's grip.
+  double wait_s = 1.5;  // after the latch, before the first move
+  double forward_m = 0.8;
+  double move_s = 4.0;
+  double rotate_deg = 30.0;
+  double rotate_s = 2.5;
+  double pause_s = 1.0;
+  // follow: hand velocity = felt force / admittance damping (and the same in yaw).
+  double admittance_n_s_m = 25.0;
+  double rot_admittance_nm_s_rad = 3.0;
+};
+
 struct Push {
   double t_s = -1.0;  // < 0: no push
   double duration_s = 0.2;
@@ -63,6 +94,14 @@ struct GradingConfig {
   double box_turn_deg = 10.0;       // ... and turns at least this much
   double fidelity_r = 0.8;          // feedback_fidelity: estimated vs true z-moment correlation
   double fidelity_force_rms = 0.2;  // ... and hand-force error RMS / RMS force while in contact
+  // Collaborative carry: horizontal force at the collaborator's hand after the latch.
+  double interaction_peak_n = 15.0;
+  double interaction_rms_n = 6.0;
+  double follow_corr = 0.9;   // robot base vs collaborator hand displacement correlation
+  double latch_by_s = 10.0;   // both hands latched by this time
+  double arc_radius_m = 1.5;  // leader: the bar centre's intended arc (turning left for arc_deg > 0)
+  double arc_deg = 60.0;      // ... swept at least this far
+  double path_rms_m = 0.15;   // ... with this RMS distance from the arc
 };
 
 struct Expectation {
@@ -81,6 +120,8 @@ struct Scenario {
   std::array<double, 3> robot_pose{0.0, 0.0, 0.0};  // x, y, yaw_deg
   BoxSettings box;
   std::array<double, 3> slot_pose{2.5, 0.7, 25.0};
+  BarSettings bar;
+  CollaboratorSettings collaborator;
   std::array<double, 3> obstacle_pose{0.0, -20.0, 0.0};
   std::array<double, 3> wall_pose{0.0, 20.0, 0.0};  // a fixed wall (parked out of the way)
   LinkConfig link;

@@ -34,6 +34,22 @@ WorldIndex ResolveWorld(const mjModel* m) {
   w.obstacle_body = mj_name2id(m, mjOBJ_BODY, "obstacle");
   w.wall_body = mj_name2id(m, mjOBJ_BODY, "wall");
   w.floor_geom = mj_name2id(m, mjOBJ_GEOM, "floor");
+  w.bar_body = mj_name2id(m, mjOBJ_BODY, "bar");
+  if (w.bar_body >= 0) {
+    const int j = mj_name2id(m, mjOBJ_JOINT, "bar_root");
+    if (j >= 0) {
+      w.bar_qpos = m->jnt_qposadr[j];
+      w.bar_qvel = m->jnt_dofadr[j];
+    }
+    w.bar_handle_site[0] = mj_name2id(m, mjOBJ_SITE, "bar_handle_left");
+    w.bar_handle_site[1] = mj_name2id(m, mjOBJ_SITE, "bar_handle_right");
+    w.bar_centre_site = mj_name2id(m, mjOBJ_SITE, "bar_centre");
+    w.bar_grip_site = mj_name2id(m, mjOBJ_SITE, "bar_far_end");
+    w.latch_eq[0] = mj_name2id(m, mjOBJ_EQUALITY, "latch_left");
+    w.latch_eq[1] = mj_name2id(m, mjOBJ_EQUALITY, "latch_right");
+  }
+  w.collaborator_body = mj_name2id(m, mjOBJ_BODY, "collaborator_hand");
+  if (w.collaborator_body >= 0) w.collaborator_mocap = m->body_mocapid[w.collaborator_body];
   return w;
 }
 
@@ -62,6 +78,23 @@ void SetUpWorld(const Scenario& s, plant::Plant* plant, WorldIndex* index) {
   place_static(w.slot_body, s.slot_pose);
   place_static(w.obstacle_body, s.obstacle_pose);
   place_static(w.wall_body, s.wall_pose);
+  const bool carry_task = s.task == "hrc_follower" || s.task == "hrc_leader";
+  if (carry_task && w.bar_body < 0) {
+    throw InputError(s.file + ": task: " + s.task + " needs a bar (expected world.scene: carry)");
+  }
+  if (w.bar_body >= 0) {
+    if (w.bar_qpos < 0 || w.bar_handle_site[0] < 0 || w.bar_handle_site[1] < 0 || w.bar_centre_site < 0 ||
+        w.bar_grip_site < 0 || w.collaborator_mocap < 0 || w.latch_eq[0] < 0 || w.latch_eq[1] < 0 ||
+        m->eq_type[w.latch_eq[0]] != mjEQ_CONNECT || m->eq_type[w.latch_eq[1]] != mjEQ_CONNECT) {
+      throw InputError(
+          "scene: the bar needs joint 'bar_root', sites 'bar_handle_left/right', 'bar_centre', 'bar_far_end', "
+          "a mocap body 'collaborator_hand' and connect constraints 'latch_left/right'");
+    }
+    const double ratio = s.bar.mass_kg / m->body_mass[w.bar_body];
+    m->body_mass[w.bar_body] = s.bar.mass_kg;
+    for (int i = 0; i < 3; ++i) m->body_inertia[3 * w.bar_body + i] *= ratio;
+    for (int e : w.latch_eq) m->eq_active[e] = 0;
+  }
   mj_setConst(m, d);
   mj_resetData(m, d);
   // Robot start pose: wheels on the floor, upright, heading yaw.
@@ -76,6 +109,23 @@ void SetUpWorld(const Scenario& s, plant::Plant* plant, WorldIndex* index) {
     bq[1] = s.box.pose[1];
     bq[2] = m->geom_size[3 * w.box_geom + 2];  // resting on the floor
     YawQuat(s.box.pose[2] * kDeg, bq + 3);
+  }
+  if (w.bar_body >= 0) {
+    // The bar level at its height, the collaborator's hand at its far end (same orientation).
+    mjtNum* q = d->qpos + w.bar_qpos;
+    const mjtNum* centre = m->site_pos + 3 * w.bar_centre_site;  // in the bar frame
+    const double yaw = s.bar.pose[2] * kDeg;
+    YawQuat(yaw, q + 3);
+    const double c = std::cos(yaw), sn = std::sin(yaw);
+    q[0] = s.bar.pose[0] - (c * centre[0] - sn * centre[1]);
+    q[1] = s.bar.pose[1] - (sn * centre[0] + c * centre[1]);
+    q[2] = s.bar.height_m - centre[2];
+    const mjtNum* grip = m->site_pos + 3 * w.bar_grip_site;
+    mjtNum* h = d->mocap_pos + 3 * w.collaborator_mocap;
+    h[0] = q[0] + c * grip[0] - sn * grip[1];
+    h[1] = q[1] + sn * grip[0] + c * grip[1];
+    h[2] = q[2] + grip[2];
+    YawQuat(yaw, d->mocap_quat + 4 * w.collaborator_mocap);
   }
   plant->Forward();
 }

@@ -13,6 +13,13 @@ struct WorldIndex {
   int box_body = -1, box_geom = -1, box_qpos = -1, box_qvel = -1;
   int slot_body = -1, obstacle_body = -1, wall_body = -1;
   int floor_geom = -1;
+  // Collaborative carry (scene "carry"): the bar, its sites, the collaborator's mocap hand
+  // and the two latch constraints.
+  int bar_body = -1, bar_qpos = -1, bar_qvel = -1;
+  int bar_handle_site[2] = {-1, -1};  // left, right
+  int bar_centre_site = -1, bar_grip_site = -1;
+  int collaborator_body = -1, collaborator_mocap = -1;
+  int latch_eq[2] = {-1, -1};  // left, right
 };
 
 WorldIndex ResolveWorld(const mjModel* m);

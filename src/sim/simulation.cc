@@ -36,53 +36,21 @@ plant::ModelPtr LoadScene(const scenario::Scenario& s, const Paths& p) {
 Paths DefaultPaths() { return Paths{DLMSIM_MODEL_DIR, DLMSIM_URDF_PATH}; }
 
 const std::vector<std::string>& Log::Columns() {
-  static const std::vector<std::string> kColumns = {"t",
-                                                    "robot_x_m",
-                                                    "robot_y_m",
-                                                    "robot_yaw_rad",
-                                                    "robot_pitch_rad",
-                                                    "odom_x_m",
-                                                    "x_des_m",
-                                                    "dx_m_s",
-                                                    "dx_des_m_s",
-                                                    "yaw_rad",
-                                                    "yaw_des_rad",
-                                                    "theta_des_rad",
-                                                    "xi_r",
-                                                    "xi_h",
-                                                    "u_s",
-                                                    "u_y",
-                                                    "u_a",
-                                                    "theta_h_rad",
-                                                    "dtheta_h_rad_s",
-                                                    "phi_h_rad",
-                                                    "mz_h_nm",
-                                                    "haptic_force_n",
-                                                    "haptic_moment_nm",
-                                                    "wheel_torque_l_nm",
-                                                    "wheel_torque_r_nm",
-                                                    "box_x_m",
-                                                    "box_y_m",
-                                                    "box_yaw_rad",
-                                                    "fallen",
-                                                    "watchdog",
-                                                    // π_A: hands (torso frame, from the encoders),
-                                                    // the contact state and the Eq. 25 estimate
-                                                    // (force on the hand, heading frame).
-                                                    "hand_l_x_m",
-                                                    "hand_l_y_m",
-                                                    "hand_l_z_m",
-                                                    "hand_r_x_m",
-                                                    "hand_r_y_m",
-                                                    "hand_r_z_m",
-                                                    "contact_l",
-                                                    "contact_r",
-                                                    "force_l_x_n",
-                                                    "force_l_z_n",
-                                                    "force_r_x_n",
-                                                    "force_r_z_n",
-                                                    "moment_ext_nm",
-                                                    "moment_fb_nm"};
+  static const std::vector<std::string> kColumns = {
+      "t", "robot_x_m", "robot_y_m", "robot_yaw_rad", "robot_pitch_rad", "odom_x_m", "x_des_m", "dx_m_s", "dx_des_m_s",
+      "yaw_rad", "yaw_des_rad", "theta_des_rad", "xi_r", "xi_h", "u_s", "u_y", "u_a", "theta_h_rad", "dtheta_h_rad_s",
+      "phi_h_rad", "mz_h_nm", "haptic_force_n", "haptic_moment_nm", "wheel_torque_l_nm", "wheel_torque_r_nm", "box_x_m",
+      "box_y_m", "box_yaw_rad", "fallen", "watchdog",
+      // π_A: hands (torso frame, from the encoders),
+      // the contact state and the Eq. 25 estimate
+      // (force on the hand, heading frame).
+      "hand_l_x_m", "hand_l_y_m", "hand_l_z_m", "hand_r_x_m", "hand_r_y_m", "hand_r_z_m", "contact_l", "contact_r",
+      "force_l_x_n", "force_l_z_n", "force_r_x_n", "force_r_z_n", "moment_ext_nm", "moment_fb_nm",
+      // Collaborative carry (0 without a bar):
+      // bar centre, collaborator's hand, its
+      // horizontal force on the bar, latches.
+      "bar_x_m", "bar_y_m", "bar_yaw_rad", "collaborator_x_m", "collaborator_y_m", "interaction_fx_n",
+      "interaction_fy_n", "latched"};
   return kColumns;
 }
 
@@ -133,6 +101,9 @@ Simulation::Simulation(const scenario::Scenario& s, const Paths& paths, const Si
   if (std::abs(dt_s_ - 0.001) > 1e-12) throw InputError("scene: physics step must be 1 ms");
   log_every_ = static_cast<int>(std::lround(1.0 / (200.0 * dt_s_)));
   scenario::SetUpWorld(s, plant_.get(), &world_);
+  if (world_.bar_body >= 0) {
+    carry_ = std::make_unique<scenario::CarryWorld>(plant_->model(), s.bar, s.collaborator, world_, plant_->index());
+  }
   if (s.debug_nconmax > 0) {
     // Shrinking the contact buffer below the scene's need (the arena was sized for more) is
     // how a test provokes MuJoCo's contact-overflow warning.
@@ -219,6 +190,8 @@ void Simulation::Step() {
   const auto& push = scenario_.push;
   const bool pushing = push.t_s >= 0.0 && t >= push.t_s && t < push.t_s + push.duration_s;
   for (int i = 0; i < 3; ++i) d->xfrc_applied[6 * torso + i] = pushing ? push.force_n[i] : 0.0;
+  // The collaborative-carry world: latches, the collaborator's hand and its wrench on the bar.
+  if (carry_) carry_->Step(plant_->mutable_model(), d, dt_s_);
 
   // Test hooks (scenario debug.*): a kick that makes the state run away.
   if (scenario_.debug_kick_at_s >= 0.0 && t >= scenario_.debug_kick_at_s && !kicked_) {
@@ -286,6 +259,20 @@ pilot::Observation Simulation::ObserveWorld() const {
   for (int a = 0; a < kArms; ++a) {
     const mjtNum* h = d->xpos + 3 * plant_->index().hand_body[a];
     o.hand_m[a] = {h[0], h[1], h[2]};
+  }
+  if (world_.bar_body >= 0) {
+    o.has_bar = true;
+    for (int a = 0; a < kArms; ++a) {
+      const mjtNum* h = d->site_xpos + 3 * world_.bar_handle_site[a];
+      o.handle_m[a] = {h[0], h[1], h[2]};
+    }
+    const mjtNum* c = d->site_xpos + 3 * world_.bar_centre_site;
+    o.bar_centre_m = {c[0], c[1], c[2]};
+    const mjtNum* br = d->xmat + 9 * world_.bar_body;
+    o.bar_yaw_rad = std::atan2(br[3], br[0]);
+    const mjtNum* ch = d->mocap_pos + 3 * world_.collaborator_mocap;
+    o.collaborator_hand_m = {ch[0], ch[1], ch[2]};
+    o.latched = carry_ && carry_->latched();
   }
   if (world_.slot_body >= 0) {
     const mjtNum* sp = plant_->model()->body_pos + 3 * world_.slot_body;
@@ -362,6 +349,22 @@ void Simulation::Record() {
   }
   row[k++] = c.moment_ext_z_nm;
   row[k++] = c.moment_fb_nm;
+  if (carry_) {
+    const mjtNum* bc = d->site_xpos + 3 * world_.bar_centre_site;
+    const mjtNum* br = d->xmat + 9 * world_.bar_body;
+    const mjtNum* ch = d->mocap_pos + 3 * world_.collaborator_mocap;
+    const mjtNum* f = d->xfrc_applied + 6 * world_.bar_body;
+    row[k++] = bc[0];
+    row[k++] = bc[1];
+    row[k++] = std::atan2(br[3], br[0]);
+    row[k++] = ch[0];
+    row[k++] = ch[1];
+    row[k++] = f[0];
+    row[k++] = f[1];
+    row[k++] = carry_->latched() ? 1.0 : 0.0;
+  } else {
+    for (int i = 0; i < 8; ++i) row[k++] = 0.0;
+  }
 }
 
 RunResult Simulation::Run() {

@@ -16,6 +16,7 @@
 #include "pilot/scripted.h"
 #include "pilot/trace.h"
 #include "plant/plant.h"
+#include "scenario/carry.h"
 #include "scenario/grader.h"
 #include "scenario/scenario.h"
 #include "scenario/world.h"
@@ -74,6 +75,7 @@ class Simulation {
   const control::RobotController& controller() const { return *controller_; }
   const control::RobotModel& robot_model() const { return robot_model_; }
   const hmi::OperatorPendulum& hmi() const { return hmi_; }
+  const scenario::CarryWorld* carry() const { return carry_.get(); }
   const pilot::ScriptedPilot* pilot() const { return pilot_.get(); }
   // The HMI samples that went over the link (with --record-trace), one per 200 Hz tick.
   const std::vector<HmiSample>& recorded_trace() const { return recorded_; }
@@ -95,6 +97,7 @@ class Simulation {
   control::RobotModel robot_model_;
   std::unique_ptr<plant::Plant> plant_;
   scenario::WorldIndex world_;
+  std::unique_ptr<scenario::CarryWorld> carry_;  // null without a bar
   std::unique_ptr<control::RobotController> controller_;
   hmi::Link link_;
   std::unique_ptr<pilot::ScriptedPilot> pilot_;  // null when a trace is replayed

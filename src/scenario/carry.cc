@@ -1,0 +1,206 @@
+#include "scenario/carry.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+namespace dlmsim::scenario {
+namespace {
+
+constexpr double kDeg = std::numbers::pi / 180.0;
+
+// Minimum-jerk blend 0 → 1 over s ∈ [0, 1]: how a person moves a load from rest to rest.
+double MinJerk(double s) {
+  s = std::clamp(s, 0.0, 1.0);
+  return s * s * s * (10.0 - 15.0 * s + 6.0 * s * s);
+}
+
+double Dist3(const mjtNum* a, const mjtNum* b) { return std::hypot(a[0] - b[0], a[1] - b[1], a[2] - b[2]); }
+
+}  // namespace
+
+CarryWorld::CarryWorld(const mjModel* m, const BarSettings& bar, const CollaboratorSettings& c, const WorldIndex& w,
+                       const plant::RobotIndex& robot)
+    : bar_(bar), c_(c), w_(w), robot_(robot) {
+  // The collaborator's static share of the weight once the robot holds the other end: the
+  // bar's CoM between the handles and the far end, along the bar's axis (its local x).
+  const double x_com = m->body_ipos[3 * w.bar_body];
+  const double x_handles = 0.5 * (m->site_pos[3 * w.bar_handle_site[0]] + m->site_pos[3 * w.bar_handle_site[1]]);
+  const double x_grip = m->site_pos[3 * w.bar_grip_site];
+  lift_share_ = std::clamp((x_com - x_handles) / (x_grip - x_handles), 0.0, 1.0);
+  const mjtNum* q = m->body_quat + 4 * w.collaborator_body;
+  hand_yaw_rad_ = 2.0 * std::atan2(q[3], q[0]);
+}
+
+bool CarryWorld::WithinCapture(const mjData* d, const WorldIndex& w, const plant::RobotIndex& robot, double capture_m) {
+  for (int a = 0; a < 2; ++a) {
+    if (Dist3(d->xpos + 3 * robot.hand_body[a], d->site_xpos + 3 * w.bar_handle_site[a]) > capture_m) return false;
+  }
+  return true;
+}
+
+void CarryWorld::Latch(mjModel* m, const mjData* d) {
+  // The hand closes where it is on the bar: anchor 1 at the hand's centre, anchor 2 that
+  // same point in the bar's frame, so the constraint starts satisfied.
+  const mjtNum* p = d->xpos + 3 * w_.bar_body;
+  const mjtNum* r = d->xmat + 9 * w_.bar_body;
+  for (int a = 0; a < 2; ++a) {
+    mjtNum* data = m->eq_data + mjNEQDATA * w_.latch_eq[a];
+    const mjtNum* h = d->xpos + 3 * robot_.hand_body[a];
+    const mjtNum dh[3] = {h[0] - p[0], h[1] - p[1], h[2] - p[2]};
+    for (int i = 0; i < 3; ++i) {
+      data[i] = 0.0;
+      data[3 + i] = r[i] * dh[0] + r[3 + i] * dh[1] + r[6 + i] * dh[2];  // Rᵀ (h − p)
+    }
+    m->eq_active[w_.latch_eq[a]] = 1;
+  }
+  latched_ = true;
+  latch_time_s_ = d->time;
+}
+
+void CarryWorld::CheckRelease(mjModel* m, const mjData* d) {
+  const mjtNum* p = d->xpos + 3 * w_.bar_body;
+  const mjtNum* r = d->xmat + 9 * w_.bar_body;
+  bool slip = false;
+  for (int a = 0; a < 2; ++a) {
+    const mjtNum* anchor = m->eq_data + mjNEQDATA * w_.latch_eq[a] + 3;
+    mjtNum world[3];
+    for (int i = 0; i < 3; ++i)
+      world[i] = p[i] + r[3 * i] * anchor[0] + r[3 * i + 1] * anchor[1] + r[3 * i + 2] * anchor[2];
+    stretch_m_[a] = Dist3(world, d->xpos + 3 * robot_.hand_body[a]);
+    slip |= stretch_m_[a] > bar_.release_m;
+  }
+  // A grip pulled open lets go of the bar (both hands: the carry is over).
+  if (slip) {
+    for (int e : w_.latch_eq) m->eq_active[e] = 0;
+    latched_ = false;
+    released_ = true;
+  }
+}
+
+void CarryWorld::StartTrajectory(const mjData* d) {
+  trajectory_started_ = true;
+  const mjtNum* h = d->mocap_pos + 3 * w_.collaborator_mocap;
+  for (int i = 0; i < 3; ++i) hand0_[i] = h[i];
+  yaw0_rad_ = hand_yaw_rad_;
+  // "Forward" is along the bar from the robot's grip toward the collaborator.
+  const mjtNum* r = d->xmat + 9 * w_.bar_body;
+  const double n = std::max(1e-9, std::hypot(r[0], r[3]));
+  axis_[0] = r[0] / n;
+  axis_[1] = r[3] / n;
+}
+
+void CarryWorld::MoveHand(mjData* d, double t_s, double dt_s) {
+  mjtNum* h = d->mocap_pos + 3 * w_.collaborator_mocap;
+  const double prev[3] = {h[0], h[1], h[2]};
+  const double prev_yaw = hand_yaw_rad_;
+  if (c_.mode == "follow") {
+    // Admittance: the hand goes with the horizontal force it feels (the reaction of the
+    // spring on the bar), and turns with the yaw moment; its height stays. The arm's own
+    // damping acts on the hand's velocity too, so solve for it: B v = −(f_e + D v), with
+    // f_e the spring force without the hand-velocity term (last step's state).
+    if (latched_) {
+      h[0] -= dt_s * elastic_n_[0] / (c_.admittance_n_s_m + c_.damping_n_s_m);
+      h[1] -= dt_s * elastic_n_[1] / (c_.admittance_n_s_m + c_.damping_n_s_m);
+      hand_yaw_rad_ -= dt_s * elastic_tz_nm_ / (c_.rot_admittance_nm_s_rad + c_.rot_damping_nm_s_rad);
+    }
+  } else if (latched_ && t_s >= latch_time_s_ + c_.wait_s) {
+    if (!trajectory_started_) StartTrajectory(d);
+    // Forward, pause, back, pause, then +angle, pause, −angle, pause, back to 0.
+    const double tau = t_s - latch_time_s_ - c_.wait_s;
+    const double mv = c_.move_s, ps = c_.pause_s, rs = c_.rotate_s;
+    const double back_start = mv + ps, rot_start = 2.0 * (mv + ps);
+    double along = c_.forward_m * (MinJerk(tau / mv) - MinJerk((tau - back_start) / mv));
+    const double th = c_.rotate_deg * kDeg;
+    const double r1 = rot_start, r2 = r1 + rs + ps, r3 = r2 + 2.0 * rs + ps;
+    const double beta =
+        th * (MinJerk((tau - r1) / rs) - 2.0 * MinJerk((tau - r2) / (2.0 * rs)) + MinJerk((tau - r3) / rs));
+    if (tau >= rot_start && !pivot_set_) {
+      // The bar turns about the robot's grip as it is when the turning starts.
+      pivot_set_ = true;
+      const mjtNum* a = d->site_xpos + 3 * w_.bar_handle_site[0];
+      const mjtNum* b = d->site_xpos + 3 * w_.bar_handle_site[1];
+      pivot_[0] = 0.5 * (a[0] + b[0]);
+      pivot_[1] = 0.5 * (a[1] + b[1]);
+      rot_hand0_[0] = hand0_[0] + along * axis_[0];
+      rot_hand0_[1] = hand0_[1] + along * axis_[1];
+    }
+    if (pivot_set_) {
+      const double cx = rot_hand0_[0] - pivot_[0], cy = rot_hand0_[1] - pivot_[1];
+      const double cb = std::cos(beta), sb = std::sin(beta);
+      h[0] = pivot_[0] + cb * cx - sb * cy;
+      h[1] = pivot_[1] + sb * cx + cb * cy;
+    } else {
+      h[0] = hand0_[0] + along * axis_[0];
+      h[1] = hand0_[1] + along * axis_[1];
+    }
+    h[2] = hand0_[2];
+    hand_yaw_rad_ = yaw0_rad_ + beta;
+  }
+  mjtNum* q = d->mocap_quat + 4 * w_.collaborator_mocap;
+  q[0] = std::cos(0.5 * hand_yaw_rad_);
+  q[1] = 0.0;
+  q[2] = 0.0;
+  q[3] = std::sin(0.5 * hand_yaw_rad_);
+  for (int i = 0; i < 3; ++i) hand_vel_[i] = (h[i] - prev[i]) / dt_s;
+  hand_yaw_rate_ = (hand_yaw_rad_ - prev_yaw) / dt_s;
+}
+
+void CarryWorld::Step(mjModel* m, mjData* d, double dt_s) {
+  const double t = d->time;
+  if (!latched_ && !released_ && WithinCapture(d, w_, robot_, bar_.capture_m)) Latch(m, d);
+  if (latched_) CheckRelease(m, d);
+  MoveHand(d, t, dt_s);
+
+  // The bar's state from qpos/qvel (xpos is one step old after mj_step). Free joint: world
+  // linear velocity, body-frame angular velocity.
+  const mjtNum* qp = d->qpos + w_.bar_qpos;
+  const mjtNum* qv = d->qvel + w_.bar_qvel;
+  mjtNum r[9];
+  mju_quat2Mat(r, qp + 3);
+  const mjtNum* grip_local = m->site_pos + 3 * w_.bar_grip_site;
+  const mjtNum* com_local = m->body_ipos + 3 * w_.bar_body;
+  mjtNum arm[3], com_arm[3], omega[3], v_grip[3];
+  mju_rotVecMat(arm, grip_local, r);
+  mju_rotVecMat(com_arm, com_local, r);
+  mju_rotVecMat(omega, qv + 3, r);
+  mju_cross(v_grip, omega, arm);
+  const mjtNum* h = d->mocap_pos + 3 * w_.collaborator_mocap;
+  double f[3];
+  for (int i = 0; i < 3; ++i) {
+    const double grip = qp[i] + arm[i];
+    v_grip[i] += qv[i];
+    elastic_n_[i] = c_.stiffness_n_m * (h[i] - grip) - c_.damping_n_s_m * v_grip[i];
+    f[i] = elastic_n_[i] + c_.damping_n_s_m * hand_vel_[i];
+    spring_n_[i] = f[i];
+  }
+  // Wrist: rotate the bar toward the hand's orientation (the bar's frame = the hand's).
+  mjtNum qinv[4], qerr[4], rotvec[3];
+  mju_negQuat(qinv, qp + 3);
+  mju_mulQuat(qerr, d->mocap_quat + 4 * w_.collaborator_mocap, qinv);
+  mju_quat2Vel(rotvec, qerr, 1.0);
+  const double hand_omega[3] = {0.0, 0.0, hand_yaw_rate_};
+  double tau[3];
+  for (int i = 0; i < 3; ++i) {
+    tau[i] = c_.rot_stiffness_nm_rad * rotvec[i] + c_.rot_damping_nm_s_rad * (hand_omega[i] - omega[i]);
+  }
+  elastic_tz_nm_ = c_.rot_stiffness_nm_rad * rotvec[2] - c_.rot_damping_nm_s_rad * omega[2];
+  // Feed-forward lift: the whole weight (at the CoM: held level) until the latch, then over
+  // handover_s only the collaborator's end's share (at the grip; the robot's hands take the rest).
+  const double weight = -m->body_mass[w_.bar_body] * m->opt.gravity[2];
+  const double handed = latched_ && c_.handover_s > 0.0 ? std::clamp((t - latch_time_s_) / c_.handover_s, 0.0, 1.0)
+                                                        : (latched_ ? 1.0 : 0.0);
+  const double lift_com = (1.0 - handed) * weight, lift_grip = handed * lift_share_ * weight;
+  const double at_grip[3] = {f[0], f[1], f[2] + lift_grip};
+  // xfrc_applied acts at the CoM: move the grip force there with its moment.
+  const double lever[3] = {arm[0] - com_arm[0], arm[1] - com_arm[1], arm[2] - com_arm[2]};
+  mjtNum* x = d->xfrc_applied + 6 * w_.bar_body;
+  x[0] = at_grip[0];
+  x[1] = at_grip[1];
+  x[2] = at_grip[2] + lift_com;
+  x[3] = tau[0] + lever[1] * at_grip[2] - lever[2] * at_grip[1];
+  x[4] = tau[1] + lever[2] * at_grip[0] - lever[0] * at_grip[2];
+  x[5] = tau[2] + lever[0] * at_grip[1] - lever[1] * at_grip[0];
+}
+
+}  // namespace dlmsim::scenario

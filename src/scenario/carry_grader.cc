@@ -1,0 +1,208 @@
+#include "scenario/carry_grader.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <numbers>
+
+namespace dlmsim::scenario {
+namespace {
+
+// The leader's arc counts from this far round (the bar has started along it), rad.
+constexpr double kArcStartRad = 2.0 * std::numbers::pi / 180.0;
+
+bool BothLatched(const StepView& v) {
+  return v.m->eq_active[v.world->latch_eq[0]] && v.m->eq_active[v.world->latch_eq[1]];
+}
+
+}  // namespace
+
+void CarryGrader::OnLatch(const StepView& v) {
+  latched_ = true;
+  latch_t_ = v.d->time;
+  const mjtNum* r = v.d->xmat + 9 * v.world->bar_body;
+  const double n = std::max(1e-9, std::hypot(r[0], r[3]));
+  axis_[0] = r[0] / n;
+  axis_[1] = r[3] / n;
+  const mjtNum* h = v.d->mocap_pos + 3 * v.world->collaborator_mocap;
+  hand0_[0] = h[0];
+  hand0_[1] = h[1];
+  base0_[0] = v.robot_pose.x_m;
+  base0_[1] = v.robot_pose.y_m;
+  // The arc: radius arc_radius_m through the bar's centre, tangent to the bar, turning left
+  // for arc_deg > 0.
+  const mjtNum* c = v.d->site_xpos + 3 * v.world->bar_centre_site;
+  const double side = g_.arc_deg >= 0.0 ? 1.0 : -1.0;
+  centre_[0] = c[0] - side * g_.arc_radius_m * axis_[1];
+  centre_[1] = c[1] + side * g_.arc_radius_m * axis_[0];
+  psi0_ = last_psi_ = std::atan2(c[1] - centre_[1], c[0] - centre_[0]);
+}
+
+void CarryGrader::Observe(const StepView& v) {
+  const TruePose& p = v.robot_pose;
+  max_pitch_ = std::max(max_pitch_, std::abs(p.pitch_rad));
+  fall_.Check(v);
+  const WorldIndex& w = *v.world;
+  if (w.bar_body < 0) return;
+  const double bar_z = v.d->site_xpos[3 * w.bar_centre_site + 2];
+  if (!started_) {
+    started_ = true;
+    bar_z0_ = min_bar_z_ = bar_z;
+  }
+  min_bar_z_ = std::min(min_bar_z_, bar_z);
+  const bool both = BothLatched(v);
+  if (!latched_ && !released_ && both) OnLatch(v);
+  if (latched_ && !both) {
+    latched_ = false;
+    released_ = true;
+    release_t_ = v.d->time;
+  }
+  if (!latched_) return;
+
+  // How far each hand is from its grip point on the bar (the latch's stretch).
+  const mjtNum* bp = v.d->xpos + 3 * w.bar_body;
+  const mjtNum* br = v.d->xmat + 9 * w.bar_body;
+  for (int a = 0; a < 2; ++a) {
+    const mjtNum* anchor = v.m->eq_data + mjNEQDATA * w.latch_eq[a] + 3;
+    const mjtNum* hand = v.d->xpos + 3 * v.robot->hand_body[a];
+    double d2 = 0.0;
+    for (int i = 0; i < 3; ++i) {
+      const double e = bp[i] + br[3 * i] * anchor[0] + br[3 * i + 1] * anchor[1] + br[3 * i + 2] * anchor[2] - hand[i];
+      d2 += e * e;
+    }
+    max_stretch_m_ = std::max(max_stretch_m_, std::sqrt(d2));
+  }
+
+  // The collaborator's push/pull: the horizontal part of its hand's force on the bar (the
+  // vertical part is the weight it carries).
+  const mjtNum* x = v.d->xfrc_applied + 6 * w.bar_body;
+  const double f = std::hypot(x[0], x[1]);
+  ++n_;
+  sum_f2_ += f * f;
+  sum_lift_n_ += x[2];
+  if (f > peak_n_) {
+    peak_n_ = f;
+    peak_t_ = v.d->time;
+  }
+
+  const mjtNum* h = v.d->mocap_pos + 3 * w.collaborator_mocap;
+  const double a = axis_[0] * (h[0] - hand0_[0]) + axis_[1] * (h[1] - hand0_[1]);
+  const double b = axis_[0] * (p.x_m - base0_[0]) + axis_[1] * (p.y_m - base0_[1]);
+  sa_ += a;
+  sb_ += b;
+  saa_ += a * a;
+  sbb_ += b * b;
+  sab_ += a * b;
+  max_hand_travel_m_ = std::max(max_hand_travel_m_, std::abs(a));
+  max_base_travel_m_ = std::max(max_base_travel_m_, std::abs(b));
+
+  const mjtNum* c = v.d->site_xpos + 3 * w.bar_centre_site;
+  const double psi = std::atan2(c[1] - centre_[1], c[0] - centre_[0]);
+  swept_rad_ += std::remainder(psi - last_psi_, 2.0 * std::numbers::pi) * (g_.arc_deg >= 0.0 ? 1.0 : -1.0);
+  last_psi_ = psi;
+  max_swept_rad_ = std::max(max_swept_rad_, swept_rad_);
+  if (max_swept_rad_ >= kArcStartRad) {
+    const double e = std::hypot(c[0] - centre_[0], c[1] - centre_[1]) - g_.arc_radius_m;
+    ++path_n_;
+    path_e2_ += e * e;
+    path_max_m_ = std::max(path_max_m_, std::abs(e));
+  }
+}
+
+void CarryGrader::Finish(const control::RobotController& /*ctrl*/, GradeReport* r) {
+  char buf[200];
+  const double kRadToDeg = 180.0 / std::numbers::pi;
+  Criterion up{"robot_upright", max_pitch_ < g_.upright_pitch_rad && !fall_.detected(),
+               max_pitch_,      g_.upright_pitch_rad,
+               "rad",           ""};
+  if (!up.pass) {
+    if (fall_.detected()) {
+      std::snprintf(buf, sizeof(buf), "robot body touched the floor at t = %.3f s", fall_.time_s());
+    } else {
+      std::snprintf(buf, sizeof(buf), "|pitch| reached %.3f rad", max_pitch_);
+    }
+    up.reason = buf;
+  }
+  r->criteria.push_back(up);
+
+  // Held: both hands latched in time and still latched at the end, the bar never dropped.
+  const bool in_time = latch_t_ >= 0.0 && latch_t_ <= g_.latch_by_s;
+  const double drop_m = bar_z0_ - min_bar_z_;
+  const bool held = in_time && !released_ && drop_m < 0.15;
+  Criterion bh{"bar_held", held, latch_t_, g_.latch_by_s, "s (latch time)", ""};
+  if (!held) {
+    if (latch_t_ < 0.0) {
+      std::snprintf(buf, sizeof(buf), "the hands never latched onto the handles");
+    } else if (!in_time) {
+      std::snprintf(buf, sizeof(buf), "latched only at t = %.2f s", latch_t_);
+    } else if (released_) {
+      std::snprintf(buf, sizeof(buf), "a grip was pulled open at t = %.2f s", release_t_);
+    } else {
+      std::snprintf(buf, sizeof(buf), "the bar dropped %.2f m", drop_m);
+    }
+    bh.reason = buf;
+  }
+  r->criteria.push_back(bh);
+
+  const double rms = n_ ? std::sqrt(sum_f2_ / static_cast<double>(n_)) : 0.0;
+  Criterion fp{
+      "interaction_force_peak", n_ > 0 && peak_n_ <= g_.interaction_peak_n, peak_n_, g_.interaction_peak_n, "N", ""};
+  if (!fp.pass) {
+    std::snprintf(buf, sizeof(buf), "the collaborator's hand felt %.1f N at t = %.2f s", peak_n_, peak_t_);
+    fp.reason = n_ ? buf : "never latched: no interaction to judge";
+  }
+  r->criteria.push_back(fp);
+  Criterion fr{"interaction_force_rms", n_ > 0 && rms <= g_.interaction_rms_n, rms, g_.interaction_rms_n, "N", ""};
+  if (!fr.pass) {
+    std::snprintf(buf, sizeof(buf), "RMS %.2f N at the collaborator's hand while carrying", rms);
+    fr.reason = n_ ? buf : "never latched: no interaction to judge";
+  }
+  r->criteria.push_back(fr);
+
+  const double n = static_cast<double>(n_);
+  double corr = 0.0;
+  if (n_ > 1) {
+    const double cov = sab_ - sa_ * sb_ / n, va = saa_ - sa_ * sa_ / n, vb = sbb_ - sb_ * sb_ / n;
+    corr = va > 0.0 && vb > 0.0 ? cov / std::sqrt(va * vb) : 0.0;
+  }
+  const double path_rms = path_n_ ? std::sqrt(path_e2_ / static_cast<double>(path_n_)) : 0.0;
+  const double swept_deg = max_swept_rad_ * kRadToDeg;
+  if (!leader_) {
+    Criterion bf{"base_follows", n_ > 1 && corr >= g_.follow_corr, corr, g_.follow_corr, "r (displacement)", ""};
+    if (!bf.pass) {
+      std::snprintf(buf, sizeof(buf), "base vs collaborator displacement correlation r = %.3f", corr);
+      bf.reason = buf;
+    }
+    r->criteria.push_back(bf);
+  } else {
+    Criterion pe{"bar_path_error_rms", path_n_ > 0 && path_rms <= g_.path_rms_m, path_rms, g_.path_rms_m, "m", ""};
+    if (!pe.pass) {
+      std::snprintf(buf, sizeof(buf), "the bar's centre was %.3f m RMS off the %.2f m arc", path_rms, g_.arc_radius_m);
+      pe.reason = path_n_ ? buf : "the bar never started along the arc";
+    }
+    r->criteria.push_back(pe);
+    const double want = std::abs(g_.arc_deg);
+    Criterion ac{"arc_completed", swept_deg >= want, swept_deg, want, "deg", ""};
+    if (!ac.pass) {
+      std::snprintf(buf, sizeof(buf), "the bar went %.1f° of the %.1f° arc", swept_deg, want);
+      ac.reason = buf;
+    }
+    r->criteria.push_back(ac);
+  }
+  r->metrics.emplace_back("latch_time_s", latch_t_);
+  r->metrics.emplace_back("interaction_force_peak_n", peak_n_);
+  r->metrics.emplace_back("interaction_force_peak_t_s", peak_t_);
+  r->metrics.emplace_back("interaction_force_rms_n", rms);
+  r->metrics.emplace_back("collaborator_lift_mean_n", n_ ? sum_lift_n_ / n : 0.0);
+  r->metrics.emplace_back("max_latch_stretch_m", max_stretch_m_);
+  r->metrics.emplace_back("bar_drop_m", drop_m);
+  r->metrics.emplace_back("follow_correlation", corr);
+  r->metrics.emplace_back("collaborator_travel_m", max_hand_travel_m_);
+  r->metrics.emplace_back("base_travel_m", max_base_travel_m_);
+  r->metrics.emplace_back("arc_swept_deg", swept_deg);
+  r->metrics.emplace_back("bar_path_error_rms_m", path_rms);
+  r->metrics.emplace_back("bar_path_error_max_m", path_max_m_);
+  r->metrics.emplace_back("max_abs_pitch_rad", max_pitch_);
+}
+
+}  // namespace dlmsim::scenario
