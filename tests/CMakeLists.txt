@@ -45,6 +45,7 @@ dlmsim_test(telelocomotion_test SOURCES sim/telelocomotion_test.cc LIBS dlmsim_s
 dlmsim_test(pilot_test SOURCES pilot/pilot_test.cc LIBS dlmsim_sim LABELS scenario)
 dlmsim_test(fault_test SOURCES sim/fault_test.cc LIBS dlmsim_sim LABELS scenario)
 dlmsim_test(telemanipulation_test SOURCES sim/telemanipulation_test.cc LIBS dlmsim_sim LABELS scenario)
+dlmsim_test(carry_test SOURCES sim/carry_test.cc LIBS dlmsim_sim LABELS scenario)
 dlmsim_test(trace_replay_test SOURCES sim/trace_replay_test.cc LIBS dlmsim_sim LABELS scenario)
 dlmsim_test(cli_test SOURCES app/cli_test.cc LIBS dlmsim_core LABELS scenario)
 dlmsim_test(arm_ik_test SOURCES control/arm_ik_test.cc LIBS dlmsim_control)

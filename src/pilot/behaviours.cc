@@ -8,6 +8,7 @@
 #include "core/error.h"
 #include "core/schema.h"
 #include "pilot/box_behaviours.h"
+#include "pilot/carry_behaviours.h"
 
 namespace dlmsim::pilot {
 
@@ -204,6 +205,12 @@ const std::vector<Entry>& Registry() {
        MakeFactory<ApproachBox>()},
       {{"push_box", "push the box into the slot in D, steering by heading and hand shift"}, MakeFactory<PushBox>()},
       {{"lift_box", "raise the hands while pushing to break the box's stiction"}, MakeFactory<LiftBox>()},
+      {{"latch_bar", "drive up to the bar and reach both hands to its handles (P/P) until latched"},
+       MakeFactory<LatchBar>()},
+      {{"follow_bar", "follow the collaborator: yield to the haptic force (D/D) or track them by eye (P/P)"},
+       MakeFactory<FollowBar>()},
+      {{"lead_arc", "lead the collaborator along an arc, turning the bar with the hands (P/P)"},
+       MakeFactory<LeadArc>()},
   };
   return kRegistry;
 }

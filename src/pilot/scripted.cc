@@ -64,7 +64,10 @@ PilotSpec LoadPilotFile(const std::string& path) {
     k.Number("until.moment_above_nm", &p.until.moment_above_nm, 0.0, 1e3);
     k.Number("until.box_moved_m", &p.until.box_moved_m, 0.0, 1e3);
     k.Number("until.timeout_s", &p.until.timeout_s, 0.0, 1e5);
+    bool latched = false;
+    k.Bool("until.latched", &latched);
     k.ApplyDocument(ph, path, {"params"});  // params are the behaviour's to check
+    if (ph["until"] && ph["until"].IsMap() && ph["until"]["latched"]) p.until.latched = latched ? 1 : 0;
     const YAML::Node params = ph["params"];
     if (p.behaviour.empty()) throw InputError(where + ": phase: behaviour: missing");
     p.s = s_mode[0];
@@ -131,6 +134,7 @@ bool ScriptedPilot::PhaseDone(const Observation& obs) const {
   // "Not moving" counts from the phase's start at the earliest.
   check(u.box_still_s >= 0.0, obs.time_s - std::max(box_moved_s_, phase_start_s_) >= u.box_still_s);
   check(u.moment_above_nm >= 0.0, std::abs(obs.haptic_moment_nm) > u.moment_above_nm);
+  check(u.latched >= 0, obs.latched == (u.latched == 1));
   check(u.box_moved_m >= 0.0, std::hypot(obs.box.x_m - box_start_x_, obs.box.y_m - box_start_y_) >= u.box_moved_m);
   return any && all;
 }

@@ -37,6 +37,7 @@ struct Until {
   double box_still_s = -1.0;      // the box has not moved (speed < 0.01 m/s) for this long
   double moment_above_nm = -1.0;  // |haptic moment| felt above this
   double box_moved_m = -1.0;      // the box has moved this far since the phase began
+  int latched = -1;               // the grip on the bar is closed (1) or open (0); −1: not set
   double timeout_s = -1.0;        // ends the phase whatever the rest say
 };
 

@@ -1,0 +1,34 @@
+# Collaborative carry, the robot as leader (paper §V-B, Fig. 6D): the pilot latches onto the
+# bar in P/P and leads the collaborator along an arc of radius 1.5 m for more than 60°,
+# staying in P/P; the collaborator follows by admittance (their hand goes with the force it
+# feels). The bar's centre must stay on the intended arc and the collaborator must not be
+# shoved.
+name: hrc_leader
+description: Lead the collaborator along a 1.5 m arc in P/P; the bar's centre stays on the arc.
+task: hrc_leader
+duration_s: 28
+seed: 7
+pilot: pilots/hrc_leader.yaml
+world:
+  scene: carry
+  robot:
+    pose: [-0.45, 0.0, 0.0]
+  bar:
+    pose: [0.85, 0.0, 0.0]
+    height_m: 0.3
+    mass_kg: 0.8
+    capture_m: 0.04
+  collaborator:
+    mode: follow
+    admittance_n_s_m: 25
+    rot_admittance_nm_s_rad: 3
+feedback:
+  moment_gain: 0.0
+  force_contact_term: true
+grading:
+  latch_by_s: 10
+  interaction_peak_n: 15
+  interaction_rms_n: 6
+  arc_radius_m: 1.5
+  arc_deg: 60
+  path_rms_m: 0.15
