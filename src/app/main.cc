@@ -8,6 +8,7 @@
 #include <CLI/CLI.hpp>
 
 #include "app/commands.h"
+#include "batch/baseline.h"
 #include "batch/batch_command.h"
 #include "core/error.h"
 #include "render/video.h"
@@ -116,6 +117,18 @@ int main(int argc, char** argv) {
   merge_cmd->add_option("--out", merge.out_dir, "Output directory for the merged aggregates")->required();
   merge_cmd->add_option("--junit", merge.junit, "Write JUnit XML, one testcase per run");
 
+  dlmsim::batch::BaselineOptions baseline;
+  auto* baseline_cmd = app.add_subcommand(
+      "baseline", "Run the scenario catalogue and write (--out) or check (--check) the regression baseline");
+  baseline_cmd->add_option("--out", baseline.out, "Write the baseline to FILE (results/baseline.json)");
+  baseline_cmd->add_option("--check", baseline.check,
+                           "Compare the catalogue with the baseline FILE; exit 1 on a change");
+  baseline_cmd->add_option("--scenarios", baseline.scenario_dir,
+                           "Catalogue directory (default: the source's scenarios/)");
+  baseline_cmd->add_option("--jobs,-j", baseline.jobs, "Worker processes at once (default: available CPUs)");
+  baseline_cmd->add_flag("--keep", baseline.keep, "Keep the catalogue's run directories (printed)");
+  baseline_cmd->add_option("--source-commit", baseline.source_commit, "Source revision to record in the baseline");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -136,6 +149,7 @@ int main(int argc, char** argv) {
       return dlmsim::batch::MergeCommand(merge);
     }
     if (*batch_cmd) return dlmsim::batch::BatchCommand(batch);
+    if (*baseline_cmd) return dlmsim::batch::BaselineCommand(baseline);
   } catch (const dlmsim::InputError& e) {
     std::cerr << "dlmsim: " << e.what() << "\n";
     return dlmsim::kExitInput;
