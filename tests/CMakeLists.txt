@@ -66,6 +66,14 @@ endforeach()
 add_test(NAME check_urdf COMMAND check_urdf ${DLMSIM_URDF})
 set_tests_properties(check_urdf PROPERTIES LABELS unit PASS_REGULAR_EXPRESSION "Successfully Parsed XML")
 
+# The regression baseline: the whole catalogue (scenarios/*.yaml) as one `--jobs 2` batch,
+# checked against results/baseline.json; fails per scenario on a verdict change, a value
+# outside its stated tolerance, or a scenario missing from either side. Regenerate with
+# tools/baseline. ~20 scenarios of 30-90 s sim take 1-2 min wall on 2 cores; TIMEOUT is generous.
+add_test(NAME baseline_catalogue COMMAND dlmsim baseline --check ${CMAKE_SOURCE_DIR}/results/baseline.json
+  --scenarios ${CMAKE_SOURCE_DIR}/scenarios --jobs 2)
+set_tests_properties(baseline_catalogue PROPERTIES LABELS scenario TIMEOUT 600 RUN_SERIAL TRUE)
+
 # Rooms that keep their own test list (tests/<room>/CMakeLists.txt).
 foreach(room render batch)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${room}/CMakeLists.txt)
