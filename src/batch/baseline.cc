@@ -450,6 +450,7 @@ std::vector<std::string> BuildDifferences(const Json& base, const Json& current)
   for (const auto& [k, v] : base.items()) keys.insert(k);
   for (const auto& [k, v] : current.items()) keys.insert(k);
   for (const auto& k : keys) {
+    if (k == "source_commit") continue;  // known when writing only; printed on its own
     const std::string a = base.contains(k) ? base[k].dump() : "(none)";
     const std::string c = current.contains(k) ? current[k].dump() : "(none)";
     if (a != c) out.push_back(k + ": baseline " + a + ", this build " + c);
@@ -520,6 +521,15 @@ int BaselineCommand(const BaselineOptions& o) {
 
   std::string work = (fs::temp_directory_path() / "dlmsim-baseline-XXXXXX").string();
   if (::mkdtemp(work.data()) == nullptr) throw InputError(work + ": cannot create a temporary directory");
+  // Removed when the command ends, unless kept (--keep, or differences to look at).
+  struct WorkDir {
+    std::string path;
+    bool keep = false;
+    ~WorkDir() {
+      std::error_code ec;
+      if (!keep) fs::remove_all(path, ec);
+    }
+  } guard{work};
   const bool calibrate = !o.out.empty();
   BatchOptions bo;
   if (calibrate) {
@@ -561,6 +571,9 @@ int BaselineCommand(const BaselineOptions& o) {
     for (const auto& f : findings) std::printf("  %s: %s\n", f.scenario.c_str(), f.what.c_str());
     if (!findings.empty()) {
       const auto build = BuildDifferences(base->build, current.build);
+      if (base->build.contains("source_commit") && base->build["source_commit"].is_string()) {
+        std::printf("baseline made from source %s\n", base->build["source_commit"].get<std::string>().c_str());
+      }
       if (!build.empty()) std::printf("build differences (may explain value changes):\n");
       for (const auto& l : build) std::printf("  %s\n", l.c_str());
       for (const auto& b : base->entries) {
@@ -575,13 +588,9 @@ int BaselineCommand(const BaselineOptions& o) {
       code = kExitFail;
     }
   }
+  guard.keep = o.keep || code != kExitPass;
+  if (guard.keep) std::printf("run directories: %s\n", bo.out_dir.c_str());
   std::fflush(stdout);
-  std::error_code ec;
-  if (o.keep || code != kExitPass) {
-    std::printf("run directories: %s\n", bo.out_dir.c_str());
-  } else {
-    fs::remove_all(work, ec);
-  }
   return code;
 }
 

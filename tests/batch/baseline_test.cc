@@ -403,6 +403,8 @@ TEST(BuildDifferencesTest, ListsOnlyTheFieldsThatDiffer) {
               ::testing::ElementsAre("build_type: baseline \"Release\", this build \"RelWithDebInfo\"",
                                      "sanitize: baseline false, this build true"));
   EXPECT_TRUE(BuildDifferences(a, a).empty());
+  // The source revision is known only when writing: never a difference.
+  EXPECT_TRUE(BuildDifferences({{"source_commit", "abc"}}, Json::object()).empty());
 }
 
 // --- the catalogue and the command ------------------------------------------------------
