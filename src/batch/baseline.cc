@@ -427,7 +427,9 @@ std::vector<Finding> CompareBaseline(const Baseline& base, const Baseline& curre
         add("criterion " + cc.name + ": new in this run, not in the baseline");
       }
     }
-    for (const auto& [k, bv] : b.metrics) {
+    for (const auto& metric : b.metrics) {
+      const std::string& k = metric.first;
+      const BaselineValue& bv = metric.second;
       const auto it = std::find_if(c.metrics.begin(), c.metrics.end(), [&](const auto& x) { return x.first == k; });
       if (it == c.metrics.end()) {
         add("metric " + k + ": in the baseline, not in this run");
@@ -435,7 +437,8 @@ std::vector<Finding> CompareBaseline(const Baseline& base, const Baseline& curre
         add("metric " + k + " = " + G(it->second.value) + ", baseline " + Describe(bv));
       }
     }
-    for (const auto& [k, cv] : c.metrics) {
+    for (const auto& metric : c.metrics) {
+      const std::string& k = metric.first;
       if (std::none_of(b.metrics.begin(), b.metrics.end(), [&](const auto& x) { return x.first == k; })) {
         add("metric " + k + ": new in this run, not in the baseline");
       }
