@@ -54,6 +54,63 @@ TEST_F(PilotFileTest, UnknownBehaviourListsTheKnownOnes) {
   for (const auto& name : BehaviourNames()) EXPECT_THAT(m, HasSubstr(name));
 }
 
+// Phases as a small state machine: `next` and `branches` loop back, and a name that is not
+// a phase is an error naming the phases there are.
+TEST_F(PilotFileTest, NextAndBranchesNameExistingPhases) {
+  const std::string loop =
+      "phases:\n"
+      "  - {name: a, behaviour: hold, until: {elapsed_s: 1}}\n"
+      "  - name: b\n"
+      "    behaviour: hold\n"
+      "    branches:\n"
+      "      - {when: {time_s: 10}, next: c}\n"
+      "    until: {elapsed_s: 2}\n"
+      "    next: a\n"
+      "  - {name: c, behaviour: hold}\n";
+  const PilotSpec spec = LoadPilotFile(Write(loop));
+  ASSERT_EQ(spec.phases.size(), 3u);
+  EXPECT_EQ(spec.phases[0].next_index, -1);  // the following phase
+  EXPECT_EQ(spec.phases[1].next_index, 0);
+  ASSERT_EQ(spec.phases[1].branches.size(), 1u);
+  EXPECT_EQ(spec.phases[1].branches[0].next_index, 2);
+  const std::string m = Error("phases:\n  - {name: a, behaviour: hold, next: z}\n  - {name: b, behaviour: hold}\n");
+  EXPECT_THAT(m, HasSubstr(":2:"));
+  EXPECT_THAT(m, HasSubstr("no phase named 'z'"));
+  EXPECT_THAT(m, HasSubstr("a, b"));
+  EXPECT_THAT(Error("phases:\n  - {name: a, behaviour: hold, branches: {when: {time_s: 1}}}\n"),
+              HasSubstr("branches: expected a list"));
+  EXPECT_THAT(Error("phases:\n  - {name: a, behaviour: hold, branches: [{when: {time_s: 1}}]}\n"),
+              HasSubstr("next: missing"));
+  EXPECT_THAT(Error("phases:\n  - {name: a, behaviour: hold, branches: [{when: {soon: 1}, next: a}]}\n"),
+              HasSubstr("when.soon"));
+}
+
+// The loop runs: a (1 s) → b (2 s) → a → b … until the branch at t = 10 s takes it to c.
+TEST_F(PilotFileTest, PhasesLoopUntilABranchLeaves) {
+  const std::string loop =
+      "phases:\n"
+      "  - {name: a, behaviour: hold, until: {elapsed_s: 1}}\n"
+      "  - name: b\n"
+      "    behaviour: hold\n"
+      "    branches:\n"
+      "      - {when: {time_s: 10}, next: c}\n"
+      "    until: {elapsed_s: 2}\n"
+      "    next: a\n"
+      "  - {name: c, behaviour: hold}\n";
+  ScriptedPilot pilot(LoadPilotFile(Write(loop)), PilotSettings{}, 1);
+  Observation o;
+  Intent in;
+  std::string seen;
+  for (int i = 0; i <= 12000; ++i) {
+    o.time_s = 0.001 * i;
+    pilot.Act(o, &in);
+    if (seen.empty() || seen.back() != pilot.phase_name()[0]) seen += pilot.phase_name()[0];
+  }
+  // a 0–1, b 1–3, a 3–4, b 4–6, a 6–7, b 7–9, a 9–10; at 10 s a ends and b's branch holds at
+  // once, so the same step goes on to c.
+  EXPECT_EQ(seen, "abababac");
+}
+
 TEST_F(PilotFileTest, ParametersAreCheckedWithTheirLines) {
   EXPECT_THAT(Error("phases:\n  - behaviour: lean\n    params:\n      tilt: 0.1\n"),
               HasSubstr(":4: unknown parameter 'tilt'"));
@@ -69,11 +126,11 @@ TEST_F(PilotFileTest, ParametersAreCheckedWithTheirLines) {
 }
 
 TEST_F(PilotFileTest, PhasesEndOnTheirConditionsAndTriggersWaitForTheLatency) {
-  PilotSpec spec =
-      LoadPilotFile(Write("settings: {trigger_latency_s: 0.1, reaction_delay_s: 0}\n"
-                          "phases:\n"
-                          "  - behaviour: hold\n    modes: {s: P}\n    until: {elapsed_s: 1}\n"
-                          "  - behaviour: lean\n    modes: {s: D}\n    params: {lean_rad: 0.05, ramp_s: 0, adapt_per_s: 0}\n"));
+  PilotSpec spec = LoadPilotFile(
+      Write("settings: {trigger_latency_s: 0.1, reaction_delay_s: 0}\n"
+            "phases:\n"
+            "  - behaviour: hold\n    modes: {s: P}\n    until: {elapsed_s: 1}\n"
+            "  - behaviour: lean\n    modes: {s: D}\n    params: {lean_rad: 0.05, ramp_s: 0, adapt_per_s: 0}\n"));
   ScriptedPilot p(spec, spec.settings, 1);
   Observation o;
   Intent in;
