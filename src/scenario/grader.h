@@ -12,6 +12,7 @@
 
 #include "control/robot_controller.h"
 #include "plant/plant.h"
+#include "scenario/contact_fidelity.h"
 #include "scenario/scenario.h"
 #include "scenario/world.h"
 
@@ -64,6 +65,10 @@ class FallContactDetector {
   bool detected_ = false;
   double time_s_ = -1.0;
 };
+
+// Appends robot_upright: |pitch| stayed below grading.upright_pitch_rad and no torso or arm
+// touched the floor. Returns max_pitch.
+double UprightCriterion(double max_pitch, const GradingConfig& g, const FallContactDetector& fall, GradeReport* r);
 
 class Grader {
  public:
@@ -160,23 +165,12 @@ class BoxPushGrader final : public Grader {
   void Finish(const control::RobotController& ctrl, GradeReport* report) override;
 
  private:
-  void Index(const StepView& v);
-
   GradingConfig g_;
-  std::vector<signed char> hand_of_geom_;  // per geom: 0 left hand, 1 right hand, 2 other robot geom, −1 none
   bool started_ = false;
   double box_x0_ = 0.0, box_y0_ = 0.0, box_yaw0_ = 0.0, box_yaw_ = 0.0, last_box_yaw_ = 0.0;
   double box_travel_m_ = 0.0, max_box_turn_rad_ = 0.0;
   double max_pitch_ = 0.0;
-  // Fidelity accumulators over the steps with true hand contact: moment correlation sums
-  // and hand-force error energy.
-  long contact_n_ = 0;
-  double contact_time_s_ = 0.0;
-  double sm_ = 0.0, st_ = 0.0, smm_ = 0.0, stt_ = 0.0, smt_ = 0.0;
-  double force_err2_ = 0.0, force2_ = 0.0;
-  double peak_hand_force_n_ = 0.0, peak_true_moment_nm_ = 0.0;
-  bool filters_primed_ = false;
-  double f_est_[kArms][3] = {}, f_true_[kArms][3] = {}, m_est_ = 0.0, m_true_ = 0.0;
+  ContactFidelity fidelity_;
   FallContactDetector fall_;
 };
 

@@ -1,0 +1,60 @@
+// The true robot–box contact wrench from MuJoCo's contact forces (world truth, grader side
+// only) and how well the controller's estimate (Eq. 25) follows it: the feedback_fidelity
+// measure the box graders share. Accumulates per step without allocating (its geom table is
+// sized on the first step).
+#ifndef DLMSIM_SCENARIO_CONTACT_FIDELITY_H_
+#define DLMSIM_SCENARIO_CONTACT_FIDELITY_H_
+
+#include <vector>
+
+#include "core/types.h"
+
+namespace dlmsim::scenario {
+
+// grader.h holds a ContactFidelity in BoxPushGrader, so only declarations here.
+struct StepView;
+struct GradeReport;
+struct GradingConfig;
+
+class ContactFidelity {
+ public:
+  // One physics step: the box's contacts on the robot, filtered and accumulated.
+  void Observe(const StepView& v);
+
+  // This step: did a hand touch the box, and the magnitude of the hands' summed true
+  // horizontal contact force (N, unfiltered; 0 without hand contact).
+  bool hand_contact() const { return hand_contact_; }
+  double hand_force_n() const { return hand_force_n_; }
+
+  double contact_time_s() const { return contact_time_s_; }
+  long contact_steps() const { return contact_n_; }
+  // Pearson r of the estimated vs true z-moment about the robot's CoM over the contact steps.
+  double moment_correlation() const;
+  // Hand-force error RMS relative to the RMS true hand force (1 without contact).
+  double force_error_rms_fraction() const;
+  // Peaks of the 10 Hz low-passed true signals over the contact steps.
+  double peak_hand_force_n() const { return peak_hand_force_n_; }
+  double peak_contact_moment_nm() const { return peak_true_moment_nm_; }
+
+  // Appends the feedback_fidelity criterion (limits grading.fidelity_r, fidelity_force_rms).
+  void AddCriterion(const GradingConfig& g, GradeReport* report) const;
+
+ private:
+  void Index(const StepView& v);
+
+  std::vector<signed char> hand_of_geom_;  // per geom: 0 left hand, 1 right hand, 2 other robot geom, −1 none
+  bool hand_contact_ = false;
+  double hand_force_n_ = 0.0;
+  // Moment correlation sums and hand-force error energy over the steps with hand contact.
+  long contact_n_ = 0;
+  double contact_time_s_ = 0.0;
+  double sm_ = 0.0, st_ = 0.0, smm_ = 0.0, stt_ = 0.0, smt_ = 0.0;
+  double force_err2_ = 0.0, force2_ = 0.0;
+  double peak_hand_force_n_ = 0.0, peak_true_moment_nm_ = 0.0;
+  bool filters_primed_ = false;
+  double f_est_[kArms][3] = {}, f_true_[kArms][3] = {}, m_est_ = 0.0, m_true_ = 0.0;
+};
+
+}  // namespace dlmsim::scenario
+
+#endif  // DLMSIM_SCENARIO_CONTACT_FIDELITY_H_
