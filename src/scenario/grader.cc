@@ -1,6 +1,7 @@
 #include "scenario/grader.h"
 
 #include "scenario/carry_grader.h"
+#include "scenario/slot_grader.h"
 
 #include <algorithm>
 #include <cmath>
@@ -471,6 +472,7 @@ std::unique_ptr<Grader> MakeGrader(const Scenario& s) {
   if (s.task == "turn_in_place") return std::make_unique<TurnInPlaceGrader>(s.grading);
   if (s.task == "dcm_push") return std::make_unique<DcmPushGrader>(s.grading);
   if (s.task == "box_push") return std::make_unique<BoxPushGrader>(s.grading);
+  if (s.task == "box_slot") return std::make_unique<BoxSlotGrader>(s.grading, s.duration_s);
   if (s.task == "hrc_follower") return std::make_unique<CarryGrader>(s.grading, false);
   if (s.task == "hrc_leader") return std::make_unique<CarryGrader>(s.grading, true);
   return std::make_unique<StationKeepingGrader>(s.grading, s.push);

@@ -10,9 +10,9 @@ Schema ScenarioSchema(Scenario* s) {
   Schema k;
   k.String("name", &s->name);
   k.String("description", &s->description);
-  k.Enum(
-      "task", &s->task,
-      {"station_keeping", "velocity_tracking", "turn_in_place", "dcm_push", "box_push", "hrc_follower", "hrc_leader"});
+  k.Enum("task", &s->task,
+         {"station_keeping", "velocity_tracking", "turn_in_place", "dcm_push", "box_push", "box_slot", "hrc_follower",
+          "hrc_leader"});
   k.Number("duration_s", &s->duration_s, 0.01, 3600.0);
   k.Unsigned("seed", &s->seed);
   k.Enum("world.scene", &s->scene, {"box", "carry"});
@@ -78,6 +78,11 @@ Schema ScenarioSchema(Scenario* s) {
   k.Number("grading.box_turn_deg", &s->grading.box_turn_deg, 0.0, 360.0);
   k.Number("grading.fidelity_r", &s->grading.fidelity_r, -1.0, 1.0);
   k.Number("grading.fidelity_force_rms", &s->grading.fidelity_force_rms, 0.0, 10.0);
+  k.Number("grading.slot_tol_m", &s->grading.slot_tol_m, 0.0, 0.1);
+  k.Number("grading.seat_tol_m", &s->grading.seat_tol_m, 0.0, 1.0);
+  k.Number("grading.rest_speed_m_s", &s->grading.rest_speed_m_s, 0.0, 10.0);
+  k.Number("grading.time_limit_s", &s->grading.time_limit_s, -1.0, 3600.0);
+  k.Bool("grading.fidelity", &s->grading.fidelity);
   k.Number("grading.interaction_peak_n", &s->grading.interaction_peak_n, 0.0, 1e4);
   k.Number("grading.interaction_rms_n", &s->grading.interaction_rms_n, 0.0, 1e4);
   k.Number("grading.follow_corr", &s->grading.follow_corr, -1.0, 1.0);

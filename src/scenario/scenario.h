@@ -94,6 +94,14 @@ struct GradingConfig {
   double box_turn_deg = 10.0;       // ... and turns at least this much
   double fidelity_r = 0.8;          // feedback_fidelity: estimated vs true z-moment correlation
   double fidelity_force_rms = 0.2;  // ... and hand-force error RMS / RMS force while in contact
+  // Box slotting: the box ends in the bay (corners outside it by at most slot_tol_m, which
+  // allows for contact penetration into the walls), its back face within seat_tol_m of the
+  // backrest, at rest (mean speed over the last 0.5 s), in place by time_limit_s (< 0: duration_s).
+  double slot_tol_m = 0.002;
+  double seat_tol_m = 0.03;
+  double rest_speed_m_s = 0.01;
+  double time_limit_s = -1.0;
+  bool fidelity = false;  // also grade feedback_fidelity (as box_push does)
   // Collaborative carry: horizontal force at the collaborator's hand after the latch.
   double interaction_peak_n = 15.0;
   double interaction_rms_n = 6.0;

@@ -4,6 +4,7 @@
 #include <numbers>
 
 #include "core/error.h"
+#include "scenario/slot_grader.h"
 
 namespace dlmsim::scenario {
 namespace {
@@ -81,6 +82,11 @@ void SetUpWorld(const Scenario& s, plant::Plant* plant, WorldIndex* index) {
   const bool carry_task = s.task == "hrc_follower" || s.task == "hrc_leader";
   if (carry_task && w.bar_body < 0) {
     throw InputError(s.file + ": task: " + s.task + " needs a bar (expected world.scene: carry)");
+  }
+  if (s.task == "box_slot") {
+    if (w.box_body < 0) throw InputError(s.file + ": task: box_slot needs a box (expected world.scene: box)");
+    const SlotBay bay = ReadSlotBay(m, w);
+    if (!bay.valid) throw InputError(s.file + ": task: box_slot: " + bay.error);
   }
   if (w.bar_body >= 0) {
     if (w.bar_qpos < 0 || w.bar_handle_site[0] < 0 || w.bar_handle_site[1] < 0 || w.bar_centre_site < 0 ||
