@@ -1,0 +1,400 @@
+// BoxSlotGrader on kinematically placed boxes: the scene_box world with the slot at a
+// non-trivial pose, the box put where a case needs it by qpos (and qvel), and the grader fed
+// a stretch of steps with the state held (physics is not stepped: the grader reads state
+// only). Expected values come from the slot's geometry: bay x ∈ [−0.22, 0.20] m (0.42 m
+// long for a 0.40 m box), |y| ≤ 0.19 m (0.30 m box).
+#include <stdlib.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <memory>
+#include <numbers>
+#include <sstream>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "control/robot_controller.h"
+#include "control/robot_model.h"
+#include "core/error.h"
+#include "plant/plant.h"
+#include "scenario/grader.h"
+#include "scenario/scenario.h"
+#include "scenario/slot_grader.h"
+#include "scenario/world.h"
+#include "test_paths.h"
+
+namespace dlmsim::scenario {
+namespace {
+
+constexpr double kDeg = std::numbers::pi / 180.0;
+constexpr double kHx = 0.20, kHy = 0.15;  // box half-sizes (m)
+
+const Criterion& Crit(const GradeReport& r, const std::string& name) {
+  for (const auto& c : r.criteria) {
+    if (c.name == name) return c;
+  }
+  static const Criterion none;
+  ADD_FAILURE() << "no criterion " << name;
+  return none;
+}
+
+double Metric(const GradeReport& r, const std::string& name) {
+  for (const auto& [k, v] : r.metrics) {
+    if (k == name) return v;
+  }
+  ADD_FAILURE() << "no metric " << name;
+  return NAN;
+}
+
+std::string ReadFile(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+class SlotGraderTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    scenario_.task = "box_slot";
+    scenario_.duration_s = 3.0;
+    scenario_.slot_pose = {2.6, 0.7, 25.0};
+    scenario_.box.pose = {0.7, 0.0, 0.0};
+    Load(dlmsim::testing::ModelDir() + "/scene_box.xml");
+  }
+  void TearDown() override {
+    if (!dir_.empty()) {
+      std::error_code ec;
+      std::filesystem::remove_all(dir_, ec);
+    }
+  }
+
+  void Load(const std::string& path) {
+    plant_ = std::make_unique<plant::Plant>(plant::LoadModel(path), path);
+    SetUpWorld(scenario_, plant_.get(), &world_);
+  }
+
+  // A copy of scene_box.xml with `from` replaced by `to`, beside a copy of the robot it includes.
+  std::string ModifiedScene(const std::string& from, const std::string& to) {
+    if (dir_.empty()) {
+      std::string templ = ::testing::TempDir() + "slot_grader_test_XXXXXX";
+      if (mkdtemp(templ.data()) == nullptr) ADD_FAILURE() << "mkdtemp failed for " << templ;
+      dir_ = templ;
+    }
+    std::string xml = ReadFile(dlmsim::testing::ModelDir() + "/scene_box.xml");
+    const auto at = xml.find(from);
+    EXPECT_NE(at, std::string::npos) << "scene_box.xml has no " << from;
+    if (at != std::string::npos) xml.replace(at, from.size(), to);
+    std::filesystem::copy_file(dlmsim::testing::ModelDir() + "/satyrr.xml", dir_ + "/satyrr.xml",
+                               std::filesystem::copy_options::overwrite_existing);
+    const std::string path = dir_ + "/scene_box.xml";
+    std::ofstream(path, std::ios::binary) << xml;
+    return path;
+  }
+
+  // The box at (x, y, yaw) in the slot frame, resting on the floor, moving at `speed_m_s`
+  // along the slot's x axis.
+  void PlaceBox(double x_m, double y_m, double yaw_deg, double speed_m_s = 0.0) {
+    const double sy = scenario_.slot_pose[2] * kDeg;
+    const double c = std::cos(sy), s = std::sin(sy);
+    mjData* d = plant_->mutable_data();
+    mjtNum* q = d->qpos + world_.box_qpos;
+    q[0] = scenario_.slot_pose[0] + c * x_m - s * y_m;
+    q[1] = scenario_.slot_pose[1] + s * x_m + c * y_m;
+    q[2] = 0.15;
+    const double yaw = sy + yaw_deg * kDeg;
+    q[3] = std::cos(0.5 * yaw);
+    q[4] = q[5] = 0.0;
+    q[6] = std::sin(0.5 * yaw);
+    mjtNum* v = d->qvel + world_.box_qvel;
+    for (int k = 0; k < 6; ++k) v[k] = 0.0;
+    v[0] = c * speed_m_s;
+    v[1] = s * speed_m_s;
+    plant_->Forward();
+  }
+
+  // `seconds` of steps with the state held; the clock advances one physics step per view.
+  void Observe(Grader* g, double seconds) {
+    mjData* d = plant_->mutable_data();
+    const long n = std::lround(seconds / plant_->model()->opt.timestep);
+    for (long i = 0; i < n; ++i) {
+      d->time += plant_->model()->opt.timestep;
+      StepView v{plant_->model(), d, &plant_->index(), &world_, &status_, 0.0, 0.0, RobotTruePose(d, plant_->index())};
+      g->Observe(v);
+    }
+  }
+
+  GradeReport Finish(Grader* g) {
+    const control::RobotModel model = control::RobotModel::FromUrdfFile(dlmsim::testing::UrdfPath());
+    const control::RobotController ctrl(model, control::DefaultControllerConfig(model));
+    GradeReport r;
+    g->Finish(ctrl, &r);
+    return r;
+  }
+
+  // Places the box, observes `seconds` of it, grades.
+  GradeReport GradeAt(double x_m, double y_m, double yaw_deg, double speed_m_s = 0.0, double seconds = 1.0) {
+    BoxSlotGrader g(scenario_.grading, scenario_.duration_s);
+    PlaceBox(x_m, y_m, yaw_deg, speed_m_s);
+    Observe(&g, seconds);
+    return Finish(&g);
+  }
+
+  Scenario scenario_;
+  std::unique_ptr<plant::Plant> plant_;
+  WorldIndex world_;
+  control::ControllerStatus status_;
+  std::string dir_;
+};
+
+TEST_F(SlotGraderTest, BayIsReadFromTheSlotGeoms) {
+  const SlotBay bay = ReadSlotBay(plant_->model(), world_);
+  ASSERT_TRUE(bay.valid) << bay.error;
+  EXPECT_NEAR(bay.x_min_m, -0.22, 1e-9);  // the side walls' open ends
+  EXPECT_NEAR(bay.x_max_m, 0.20, 1e-9);   // the backrest's inner face
+  EXPECT_NEAR(bay.y_min_m, -0.19, 1e-9);  // the walls' inner faces
+  EXPECT_NEAR(bay.y_max_m, 0.19, 1e-9);
+}
+
+TEST_F(SlotGraderTest, SeatedBoxPassesEveryCriterion) {
+  const GradeReport r = GradeAt(0.0, 0.0, 0.0);
+  for (const char* name : {"robot_upright", "box_in_slot", "box_seated", "box_at_rest", "time_limit"}) {
+    EXPECT_TRUE(Crit(r, name).pass) << name << ": " << Crit(r, name).reason;
+  }
+  EXPECT_NEAR(Crit(r, "box_in_slot").value, 0.0, 1e-9);
+  EXPECT_NEAR(Crit(r, "box_seated").value, 0.0, 1e-9);
+  EXPECT_NEAR(Crit(r, "box_at_rest").value, 0.0, 1e-12);
+  // In place from the first step, and it stayed so.
+  EXPECT_NEAR(Crit(r, "time_limit").value, 0.001, 1e-9);
+  EXPECT_DOUBLE_EQ(Crit(r, "time_limit").limit, 3.0);  // duration_s when grading.time_limit_s is unset
+  EXPECT_NEAR(Metric(r, "completion_time_s"), 0.001, 1e-9);
+  EXPECT_NEAR(Metric(r, "box_final_x_m"), 0.0, 1e-9);
+  EXPECT_NEAR(Metric(r, "box_final_y_m"), 0.0, 1e-9);
+  EXPECT_NEAR(Metric(r, "box_final_yaw_err_deg"), 0.0, 1e-9);
+  EXPECT_NEAR(Metric(r, "box_path_m"), 0.0, 1e-12);
+  EXPECT_NEAR(Metric(r, "stuck_time_s"), 0.0, 1e-12);
+  EXPECT_NEAR(Metric(r, "contact_time_s"), 0.0, 1e-12);
+  // Fidelity is graded only when asked for.
+  for (const auto& c : r.criteria) EXPECT_NE(c.name, "feedback_fidelity");
+}
+
+TEST_F(SlotGraderTest, FinalPoseIsReportedInTheSlotFrame) {
+  const GradeReport r = GradeAt(-0.012, 0.03, 183.0);  // turned half round: the same footprint
+  EXPECT_NEAR(Metric(r, "box_final_x_m"), -0.012, 1e-9);
+  EXPECT_NEAR(Metric(r, "box_final_y_m"), 0.03, 1e-9);
+  EXPECT_NEAR(Metric(r, "box_final_yaw_err_deg"), 3.0, 1e-6);
+}
+
+TEST_F(SlotGraderTest, FiveCentimetresShortIsNeitherSeatedNorInTheBay) {
+  // The bay is only 2 cm longer than the box: 5 cm short of the backrest puts the box's
+  // front 3 cm out past the walls' ends.
+  const GradeReport r = GradeAt(-0.05, 0.0, 0.0);
+  EXPECT_FALSE(Crit(r, "box_seated").pass);
+  EXPECT_NEAR(Crit(r, "box_seated").value, 0.05, 1e-9);
+  EXPECT_NE(Crit(r, "box_seated").reason.find("0.050 m short of"), std::string::npos) << Crit(r, "box_seated").reason;
+  EXPECT_FALSE(Crit(r, "box_in_slot").pass);
+  EXPECT_NEAR(Crit(r, "box_in_slot").value, 0.03, 1e-9);
+  EXPECT_FALSE(Crit(r, "time_limit").pass);
+  EXPECT_NEAR(Crit(r, "time_limit").value, 1.0, 1e-9);  // never in place: the run's end
+  EXPECT_NE(Crit(r, "time_limit").reason.find("not in the bay"), std::string::npos);
+  EXPECT_DOUBLE_EQ(Metric(r, "completion_time_s"), -1.0);
+  EXPECT_TRUE(Crit(r, "box_at_rest").pass);
+}
+
+TEST_F(SlotGraderTest, ShortOfTheBackrestWithinTheTolerances) {
+  // 1.5 cm short: inside the bay and seated within seat_tol_m = 0.03.
+  GradeReport r = GradeAt(-0.015, 0.0, 0.0);
+  EXPECT_TRUE(Crit(r, "box_in_slot").pass) << Crit(r, "box_in_slot").reason;
+  EXPECT_TRUE(Crit(r, "box_seated").pass) << Crit(r, "box_seated").reason;
+  EXPECT_NEAR(Crit(r, "box_seated").value, 0.015, 1e-9);
+  // 2.5 cm short: still seated, but the front is 5 mm out of the bay (beyond slot_tol_m).
+  r = GradeAt(-0.025, 0.0, 0.0);
+  EXPECT_TRUE(Crit(r, "box_seated").pass);
+  EXPECT_FALSE(Crit(r, "box_in_slot").pass);
+  EXPECT_NEAR(Crit(r, "box_in_slot").value, 0.005, 1e-9);
+}
+
+TEST_F(SlotGraderTest, BoxTurnedTenDegreesDoesNotFitTheBay) {
+  // Turned 10° with its back corner on the backrest: its extent along the slot axis is
+  // 2·(hx·cos + hy·sin) = 0.446 m > 0.42 m, so the front corner is 2.6 cm past the mouth.
+  const double c = std::cos(10 * kDeg), s = std::sin(10 * kDeg);
+  const double half_extent = kHx * c + kHy * s;
+  const GradeReport r = GradeAt(0.20 - half_extent, 0.0, 10.0);
+  EXPECT_FALSE(Crit(r, "box_in_slot").pass);
+  EXPECT_NEAR(Crit(r, "box_in_slot").value, 2 * half_extent - 0.42, 1e-9);
+  EXPECT_GT(Crit(r, "box_in_slot").value, 0.025);
+  // The back face's centre is hy·sin 10° = 2.6 cm from the backrest: seated within 3 cm.
+  EXPECT_NEAR(Crit(r, "box_seated").value, kHy * s, 1e-9);
+  EXPECT_TRUE(Crit(r, "box_seated").pass);
+  EXPECT_NEAR(Metric(r, "box_final_yaw_err_deg"), 10.0, 1e-6);
+}
+
+TEST_F(SlotGraderTest, CornerAcrossASideWallFails) {
+  // 5 cm toward the left wall: the corners reach y = 0.20, 1 cm into the wall.
+  GradeReport r = GradeAt(0.0, 0.05, 0.0);
+  EXPECT_FALSE(Crit(r, "box_in_slot").pass);
+  EXPECT_NEAR(Crit(r, "box_in_slot").value, 0.01, 1e-9);
+  EXPECT_TRUE(Crit(r, "box_seated").pass);
+  // Turned 15°, 1 cm back from seated: the corner (hx, hy) reaches y = hx·sin + hy·cos =
+  // 0.197 m, across the left wall; the corners (±hx, ∓hy) reach hx·cos + hy·sin = 0.232 m
+  // along the axis each way, past backrest and mouth by 2.2 cm, and those decide.
+  const double c = std::cos(15 * kDeg), s = std::sin(15 * kDeg);
+  r = GradeAt(-0.01, 0.0, 15.0);
+  const double lateral = kHx * s + kHy * c - 0.19;
+  const double axial = kHx * c + kHy * s - 0.21;
+  EXPECT_GT(lateral, 0.005);
+  EXPECT_NEAR(Crit(r, "box_in_slot").value, std::max(lateral, axial), 1e-9);
+  EXPECT_FALSE(Crit(r, "box_in_slot").pass);
+}
+
+TEST_F(SlotGraderTest, BoxOutsideTheBayEntirely) {
+  // A metre in front of the slot and half a metre to the left (slot frame).
+  const GradeReport r = GradeAt(-1.0, 0.5, 0.0);
+  EXPECT_FALSE(Crit(r, "box_in_slot").pass);
+  // Worst corner (−1.2, 0.65): 0.98 m before the mouth, 0.46 m beside the left wall.
+  EXPECT_NEAR(Crit(r, "box_in_slot").value, std::hypot(0.98, 0.46), 1e-9);
+  EXPECT_FALSE(Crit(r, "box_seated").pass);
+  EXPECT_NEAR(Crit(r, "box_seated").value, 1.0, 1e-9);
+  EXPECT_FALSE(Crit(r, "time_limit").pass);
+  EXPECT_NE(Crit(r, "box_in_slot").reason.find("1.083 m outside"), std::string::npos) << Crit(r, "box_in_slot").reason;
+}
+
+TEST_F(SlotGraderTest, MovingBoxIsNotAtRest) {
+  const GradeReport r = GradeAt(0.0, 0.0, 0.0, -0.05);
+  EXPECT_FALSE(Crit(r, "box_at_rest").pass);
+  EXPECT_NEAR(Crit(r, "box_at_rest").value, 0.05, 1e-9);
+  EXPECT_NE(Crit(r, "box_at_rest").reason.find("0.050 m/s"), std::string::npos) << Crit(r, "box_at_rest").reason;
+  EXPECT_TRUE(Crit(r, "box_in_slot").pass);
+  EXPECT_TRUE(Crit(r, "box_seated").pass);
+}
+
+TEST_F(SlotGraderTest, RestIsJudgedOnTheLastHalfSecond) {
+  // Moving for a second, then still for 0.5 s: at rest.
+  BoxSlotGrader g(scenario_.grading, scenario_.duration_s);
+  PlaceBox(0.0, 0.0, 0.0, 0.2);
+  Observe(&g, 1.0);
+  PlaceBox(0.0, 0.0, 0.0);
+  Observe(&g, 0.5);
+  EXPECT_TRUE(Crit(Finish(&g), "box_at_rest").pass);
+  // Still, with a single step's jolt of 0.5 m/s at the end: mean 0.5 / 500 = 0.001 m/s.
+  BoxSlotGrader h(scenario_.grading, scenario_.duration_s);
+  PlaceBox(0.0, 0.0, 0.0);
+  Observe(&h, 1.0);
+  PlaceBox(0.0, 0.0, 0.0, 0.5);
+  Observe(&h, 0.001);
+  const GradeReport r = Finish(&h);
+  EXPECT_TRUE(Crit(r, "box_at_rest").pass);
+  EXPECT_NEAR(Crit(r, "box_at_rest").value, 0.001, 1e-9);
+}
+
+TEST_F(SlotGraderTest, CompletionTimeIsWhenTheBoxWasPlacedForGood) {
+  scenario_.grading.time_limit_s = 1.0;
+  BoxSlotGrader g(scenario_.grading, scenario_.duration_s);
+  PlaceBox(-0.3, 0.0, 0.0);
+  Observe(&g, 0.5);
+  PlaceBox(0.0, 0.0, 0.0);  // in place at 0.501 s, out again, back at 1.201 s for good
+  Observe(&g, 0.2);
+  PlaceBox(-0.3, 0.0, 0.0);
+  Observe(&g, 0.5);
+  PlaceBox(0.0, 0.0, 0.0);
+  Observe(&g, 0.5);
+  const GradeReport r = Finish(&g);
+  EXPECT_NEAR(Metric(r, "completion_time_s"), 1.201, 1e-9);
+  EXPECT_FALSE(Crit(r, "time_limit").pass);
+  EXPECT_NEAR(Crit(r, "time_limit").value, 1.201, 1e-9);
+  EXPECT_DOUBLE_EQ(Crit(r, "time_limit").limit, 1.0);
+  EXPECT_NE(Crit(r, "time_limit").reason.find("after the 1.00 s limit"), std::string::npos);
+  // The box path: 0.3 m in, out and in again.
+  EXPECT_NEAR(Metric(r, "box_path_m"), 0.9, 1e-9);
+}
+
+TEST_F(SlotGraderTest, StuckTimeCountsPushingWhileTheBoxStandsStill) {
+  // The box's −x face pressed 2 mm into the left hand (as in plant_test's touch check).
+  scenario_.grading.fidelity = true;
+  mjData* d = plant_->mutable_data();
+  const int hand = plant_->index().hand_body[0];
+  mjtNum* q = d->qpos + world_.box_qpos;
+  q[0] = d->xpos[3 * hand] + 0.025 + kHx - 0.002;
+  q[1] = d->xpos[3 * hand + 1];
+  q[2] = 0.15;
+  plant_->Forward();
+  BoxSlotGrader g(scenario_.grading, scenario_.duration_s);
+  Observe(&g, 0.3);
+  mjtNum* v = d->qvel + world_.box_qvel;
+  v[0] = 0.05;  // the same push with the box moving is not stuck
+  plant_->Forward();
+  Observe(&g, 0.2);
+  const GradeReport r = Finish(&g);
+  EXPECT_NEAR(Metric(r, "contact_time_s"), 0.5, 1e-9);
+  EXPECT_NEAR(Metric(r, "stuck_time_s"), 0.3, 1e-9);
+  EXPECT_GT(Metric(r, "peak_hand_force_n"), 5.0);
+  // grading.fidelity adds the criterion and its metrics.
+  EXPECT_EQ(Crit(r, "feedback_fidelity").name, "feedback_fidelity");
+  Metric(r, "moment_correlation");
+  Metric(r, "hand_force_error_rms_fraction");
+  EXPECT_GT(Metric(r, "peak_contact_moment_nm"), 0.0);
+  EXPECT_FALSE(Crit(r, "box_in_slot").pass);  // the box is at the robot, not in the slot
+}
+
+TEST_F(SlotGraderTest, MovedWallsMoveTheBay) {
+  // Left wall 5 cm further out, right wall shortened to begin at x = −0.12, backrest 5 cm back.
+  std::string path =
+      ModifiedScene(R"(size="0.22 0.02 0.1" pos="0 0.21 0.1")", R"(size="0.22 0.02 0.1" pos="0 0.26 0.1")");
+  std::string xml = ReadFile(path);
+  auto swap = [&](const std::string& from, const std::string& to) {
+    const auto at = xml.find(from);
+    ASSERT_NE(at, std::string::npos) << from;
+    xml.replace(at, from.size(), to);
+  };
+  swap(R"(size="0.22 0.02 0.1" pos="0 -0.21 0.1")", R"(size="0.17 0.02 0.1" pos="0.05 -0.21 0.1")");
+  swap(R"(size="0.02 0.25 0.15" pos="0.22 0 0.15")", R"(size="0.02 0.3 0.15" pos="0.27 0 0.15")");
+  std::ofstream(path, std::ios::binary) << xml;
+  Load(path);
+  const SlotBay bay = ReadSlotBay(plant_->model(), world_);
+  ASSERT_TRUE(bay.valid) << bay.error;
+  EXPECT_NEAR(bay.x_min_m, -0.12, 1e-9);
+  EXPECT_NEAR(bay.x_max_m, 0.25, 1e-9);
+  EXPECT_NEAR(bay.y_min_m, -0.19, 1e-9);
+  EXPECT_NEAR(bay.y_max_m, 0.24, 1e-9);
+  // Against the moved backrest and 4 cm left: seated and inside the wider bay, except the
+  // box's front sticks 3 cm out past the shortened right wall's end.
+  const GradeReport r = GradeAt(0.05, 0.04, 0.0);
+  EXPECT_NEAR(Crit(r, "box_seated").value, 0.0, 1e-9);
+  EXPECT_NEAR(Crit(r, "box_in_slot").value, 0.03, 1e-9);
+}
+
+TEST_F(SlotGraderTest, SlotWithoutItsWallsIsAnInputError) {
+  scenario_.file = "slot.yaml";
+  const std::string path = ModifiedScene(R"(name="slot_wall_left")", R"(name="slot_wall_l")");
+  try {
+    Load(path);
+    FAIL() << "expected InputError";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("slot_wall_left"), std::string::npos) << e.what();
+  }
+}
+
+TEST(SlotScenarioTest, GradingKeysAreDeclaredWithTheirDefaults) {
+  const Scenario s =
+      LoadScenario("", {"task=box_slot", "grading.fidelity=true", "grading.seat_tol_m=0.02", "grading.time_limit_s=45",
+                        "grading.rest_speed_m_s=0.02", "grading.slot_tol_m=0.001"});
+  EXPECT_EQ(s.task, "box_slot");
+  EXPECT_TRUE(s.grading.fidelity);
+  EXPECT_DOUBLE_EQ(s.grading.seat_tol_m, 0.02);
+  EXPECT_DOUBLE_EQ(s.grading.time_limit_s, 45.0);
+  EXPECT_DOUBLE_EQ(s.grading.rest_speed_m_s, 0.02);
+  EXPECT_DOUBLE_EQ(s.grading.slot_tol_m, 0.001);
+  const Scenario d = LoadScenario("", {});
+  EXPECT_FALSE(d.grading.fidelity);
+  EXPECT_DOUBLE_EQ(d.grading.seat_tol_m, 0.03);
+  EXPECT_DOUBLE_EQ(d.grading.rest_speed_m_s, 0.01);
+  EXPECT_LT(d.grading.time_limit_s, 0.0);
+  EXPECT_THROW(LoadScenario("", {"grading.seat_tol_m=-0.1"}), InputError);
+  EXPECT_THROW(LoadScenario("", {"grading.fidelity=3"}), InputError);
+}
+
+}  // namespace
+}  // namespace dlmsim::scenario
