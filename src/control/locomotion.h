@@ -20,7 +20,7 @@ struct LocomotionParams {
   double yaw_inertia = 0.1;  // I_zR, kg·m² (from the URDF by default)
   double wheel_radius_m = 0.06;
   double track_m = 0.23;
-  double yaw_omega_n = 6.0;  // PD_yaw bandwidth, rad/s
+  double yaw_omega_n = 25.0;  // PD_yaw bandwidth, rad/s
   double yaw_zeta = 1.0;
   double max_speed_m_s = 1.5;  // cap on ẋ_des (the operator's lean is bounded anyway)
 };

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 
 #include "pilot/behaviours.h"
 #include "pilot/box_plan.h"
@@ -97,6 +98,79 @@ void ApproachBox::Act(const Observation& o, double t, Intent* in) {
   posture_.Apply(0.0, 0.0, arms_s_ > 0.0 ? std::min(1.0, t / arms_s_) : 1.0, in);
 }
 
+void LineUp::Declare(Schema* k, LineUp* b) {
+  b->posture_.Declare(k);
+  k->Number("params.standoff_m", &b->standoff_m_, 0.05, 2.0);
+  k->Number("params.turn_tol_rad", &b->turn_tol_rad_, 0.0, 0.5);
+  k->Number("params.offset_gain_m_per_rad", &b->offset_gain_m_per_rad_, 0.0, 2.0);
+  k->Number("params.max_offset_m", &b->max_offset_m_, 0.0, 0.1);
+  k->Number("params.lookahead_m", &b->lookahead_m_, 0.1, 5.0);
+  k->Number("params.speed_m_s", &b->speed_m_s_, 0.0, 1.0);
+  k->Number("params.creep_m_s", &b->creep_m_s_, 0.0, 0.5);
+  k->Number("params.k_v", &b->k_v_, 0.1, 10.0);
+  k->Number("params.k_y", &b->k_y_, 0.1, 10.0);
+  k->Number("params.yaw_gain_per_s", &b->yaw_gain_per_s_, 0.0, 50.0);
+  k->Number("params.steer_lead", &b->steer_lead_, 0.0, 2.0);
+  k->Number("params.tol_m", &b->tol_m_, 0.001, 0.2);
+  k->Number("params.align_tol_rad", &b->align_tol_rad_, 0.001, 0.2);
+  k->Number("params.arms_in", &b->arms_in_, 0.0, 1.0);
+}
+
+void LineUp::Start(const Observation& o) {
+  yaw_cmd_ = o.self.phi_h_rad;
+  last_t_ = o.time_s;
+  stage_ = Stage::kGoto;
+  creep_start_s_ = -1.0;
+  const double h = BoxPushHeading(o);
+  const double turn = WrapAngle(PathHeading(o, lookahead_m_) - h);
+  offset_m_ =
+      std::abs(turn) <= turn_tol_rad_ ? 0.0 : std::clamp(-offset_gain_m_per_rad_ * turn, -max_offset_m_, max_offset_m_);
+  // Already on the stance line (only the distance to the face is off): no need to turn
+  // away and back, square up and creep in.
+  const double lateral = -std::sin(h) * (o.robot.x_m - o.box.x_m) + std::cos(h) * (o.robot.y_m - o.box.y_m);
+  if (std::abs(lateral - offset_m_) < tol_m_) stage_ = Stage::kAlign;
+}
+
+void LineUp::Act(const Observation& o, double, Intent* in) {
+  const double dt = StepDt(o.time_s, &last_t_);
+  const double h = BoxPushHeading(o);
+  const double nx = std::cos(h), ny = std::sin(h);
+  // Stance: the robot's centre standoff behind the face, offset_m_ left of its centre line
+  // (the hands' midpoint then lands offset_m_ from the face's centre).
+  const double back = o.box_half_x_m + standoff_m_;
+  const double sx = o.box.x_m - back * nx - ny * offset_m_, sy = o.box.y_m - back * ny + nx * offset_m_;
+  const double dx = sx - o.robot.x_m, dy = sy - o.robot.y_m;
+  const double dist = std::hypot(dx, dy);
+  double want = h, lean = 0.0;
+  if (stage_ == Stage::kGoto) {
+    if (dist < tol_m_) {
+      stage_ = Stage::kAlign;
+    } else {
+      // Drive forward or back, whichever faces the stance point more nearly.
+      const double toward = std::atan2(dy, dx);
+      const bool reverse = std::cos(WrapAngle(toward - o.robot.yaw_rad)) < 0.0;
+      want = reverse ? WrapAngle(toward + std::numbers::pi) : toward;
+      const double err = WrapAngle(want - o.robot.yaw_rad);
+      // Turn on the spot first; drive once roughly facing the point.
+      const double v = std::abs(err) > 0.15 ? 0.0 : std::min(speed_m_s_, 0.8 * dist) * std::cos(err);
+      lean = (reverse ? -v : v) / k_v_;
+    }
+  }
+  if (stage_ == Stage::kAlign && std::abs(WrapAngle(h - o.robot.yaw_rad)) < align_tol_rad_ &&
+      std::abs(o.robot_yaw_rate_rad_s) < 0.05) {
+    stage_ = Stage::kCreep;
+  }
+  if (stage_ == Stage::kCreep) {
+    lean = creep_m_s_ / k_v_;
+    if (creep_start_s_ < 0.0) creep_start_s_ = o.time_s;
+  }
+  in->yaw_rad = SteerTorso(o, &yaw_cmd_, want, k_y_, steer_lead_, yaw_gain_per_s_, dt);
+  in->lean_rad = std::clamp(lean, -0.1, 0.1);
+  // Arms drawn in while manoeuvring next to the box, out again for the creep.
+  const double out = creep_start_s_ < 0.0 ? 0.0 : std::min(1.0, (o.time_s - creep_start_s_) / 0.5);
+  posture_.Apply(0.0, 0.0, arms_in_ + out * (1.0 - arms_in_), in);
+}
+
 void PushBox::Declare(Schema* k, PushBox* b) {
   b->posture_.Declare(k);
   k->Number("params.speed_m_s", &b->speed_m_s_, 0.0, 1.0);
@@ -177,6 +251,163 @@ void PushBox::Act(const Observation& o, double, Intent* in) {
   const double target = std::clamp(want_offset, -half_face + hand_half_span_m_, half_face - hand_half_span_m_);
   shift_m_ = std::clamp(shift_m_ + kShiftRatePerS * dt * (target - HandOffset(o)), -0.15, 0.15);
   posture_.Apply(shift_m_, lift_m_, 1.0, in);
+}
+
+void PushLean::Declare(Schema* k) {
+  k->Number("params.lean_ff_rad", &lean_ff_rad, -0.3, 0.3);
+  k->Number("params.k_lean", &k_lean, 0.0, 5.0);
+  k->Number("params.ki_lean", &ki_lean, 0.0, 5.0);
+  k->Number("params.ramp_rad_s", &ramp_rad_s, 0.0, 1.0);
+  k->Number("params.max_lean_rad", &max_lean_rad, 0.0, 0.4);
+  k->Number("params.adapt_per_s", &adapt_per_s, 0.0, 10.0);
+}
+
+void PushLean::Start() {
+  integral_rad_ = lean_ff_rad;
+  bias_rad_ = 0.0;
+}
+
+void PushLean::Act(const Observation& o, double v_want_m_s, double dt_s, Intent* in) {
+  const double v_err = v_want_m_s - o.box_speed_m_s;
+  const double rate = o.box_speed_m_s < kStuckSpeedMS ? ramp_rad_s : ki_lean * v_err;
+  integral_rad_ = std::clamp(integral_rad_ + rate * dt_s, -max_lean_rad, max_lean_rad);
+  const double lean = std::clamp(integral_rad_ + k_lean * v_err, -max_lean_rad, max_lean_rad);
+  // Holding a lean against the haptic push: the posture target adapts (as in `lean`).
+  bias_rad_ = std::clamp(bias_rad_ + adapt_per_s * (lean - o.self.theta_h_rad) * dt_s, -0.3, 0.3);
+  in->lean_rad = lean + bias_rad_;
+}
+
+void PushStroke::Declare(Schema* k, PushStroke* b) {
+  b->posture_.Declare(k);
+  b->lean_.Declare(k);
+  k->Number("params.speed_m_s", &b->speed_m_s_, 0.0, 1.0);
+  k->Number("params.final_speed_m_s", &b->final_speed_m_s_, 0.0, 1.0);
+  k->Number("params.slow_within_m", &b->slow_within_m_, 0.0, 5.0);
+  k->Number("params.lookahead_m", &b->lookahead_m_, 0.1, 5.0);
+  k->Number("params.stroke_m", &b->stroke_m_, 0.01, 10.0);
+  k->Number("params.turn_stroke_m", &b->turn_stroke_m_, 0.01, 10.0);
+  k->Number("params.turn_tol_rad", &b->turn_tol_rad_, 0.0, 0.5);
+  k->Number("params.max_rel_rad", &b->max_rel_rad_, 0.0, 1.0);
+  k->Number("params.max_drift_m", &b->max_drift_m_, 0.0, 0.3);
+  k->Number("params.angle_gain", &b->angle_gain_, 0.0, 5.0);
+  k->Number("params.angle_damping_s", &b->angle_damping_s_, 0.0, 20.0);
+  k->Number("params.max_curvature_per_m", &b->max_curvature_per_m_, 0.0, 10.0);
+  k->Number("params.shift_gain_m_per_rad", &b->shift_gain_m_per_rad_, 0.0, 2.0);
+  k->Number("params.shift_damping_m_s_per_rad", &b->shift_damping_m_s_per_rad_, 0.0, 5.0);
+  k->Number("params.max_offset_m", &b->max_offset_m_, 0.0, 0.1);
+  k->Number("params.centre_rate_per_s", &b->centre_rate_per_s_, 0.0, 10.0);
+  k->Number("params.max_shift_m", &b->max_shift_m_, 0.0, 0.15);
+  k->Number("params.max_angle_rad", &b->max_angle_rad_, 0.0, 0.5);
+  k->Number("params.lift_m", &b->lift_m_, 0.0, 0.3);
+  k->Number("params.k_y", &b->k_y_, 0.1, 10.0);
+  k->Number("params.yaw_gain_per_s", &b->yaw_gain_per_s_, 0.0, 50.0);
+  k->Number("params.steer_lead", &b->steer_lead_, 0.0, 2.0);
+}
+
+void PushStroke::Start(const Observation& o) {
+  lean_.Start();
+  yaw_cmd_ = o.self.phi_h_rad;
+  last_t_ = o.time_s;
+  box_x0_ = o.box.x_m;
+  box_y0_ = o.box.y_m;
+  offset0_m_ = HandOffset(o);
+  shift_m_ = 0.0;
+  heading_cmd_ = o.robot.yaw_rad;
+  const double turn = WrapAngle(PathHeading(o, lookahead_m_) - BoxPushHeading(o));
+  turn_sign_ = std::abs(turn) <= turn_tol_rad_ ? 0 : (turn > 0.0 ? 1 : -1);
+  done_ = false;
+}
+
+void PushStroke::Act(const Observation& o, double, Intent* in) {
+  const double dt = StepDt(o.time_s, &last_t_);
+  const double box_heading = BoxPushHeading(o);
+  // Steering (angle_gain > 0): the robot and the box it pushes turn together like one
+  // vehicle, the box sliding a little sideways on the floor as they go round. Only a gentle
+  // curve keeps the hands from slipping on the face (a tight one drags the face round the
+  // other way), so the heading the pilot asks for — the path's, over-steered by the box's
+  // error — moves no faster than max_curvature_per_m per metre of box travel.
+  if (angle_gain_ > 0.0) {
+    const double turn_now = WrapAngle(PathHeading(o, lookahead_m_) - box_heading);
+    const double target =
+        WrapAngle(box_heading + std::clamp(angle_gain_ * turn_now - angle_damping_s_ * o.box_yaw_rate_rad_s,
+                                           -max_angle_rad_, max_angle_rad_));
+    const double step = max_curvature_per_m_ * o.box_speed_m_s * dt;
+    heading_cmd_ = WrapAngle(heading_cmd_ + std::clamp(WrapAngle(target - heading_cmd_), -step, step));
+  } else {
+    heading_cmd_ = box_heading;  // square to the face, following the box as it turns
+  }
+  in->yaw_rad = SteerTorso(o, &yaw_cmd_, heading_cmd_, k_y_, steer_lead_, yaw_gain_per_s_, dt);
+  // Slow down for the last stretch into the bay.
+  const double to_go = std::max(0.0, -BoxInSlotFrame(o).along_m);
+  const double v_want = to_go < slow_within_m_ ? final_speed_m_s_ + (speed_m_s_ - final_speed_m_s_) * to_go /
+                                                                        std::max(1e-6, slow_within_m_)
+                                               : speed_m_s_;
+  lean_.Act(o, v_want, dt, in);
+  // The robot drifts sideways along the face as it steers; the pilot moves both hands back
+  // toward the contact offset the stroke began with (an unplanned offset turns the box).
+  // With shift_gain set the pilot steers by the contact offset itself (the r-adjustment,
+  // Fig. 5D/E): right of the face's centre turns the box left; the box's own turn rate damps
+  // it. The arms hold that offset as the robot drifts along the face.
+  double want_offset = offset0_m_;
+  if (shift_gain_m_per_rad_ > 0.0) {
+    const double err = WrapAngle(PathHeading(o, lookahead_m_) - box_heading);
+    want_offset = std::clamp(-shift_gain_m_per_rad_ * err + shift_damping_m_s_per_rad_ * o.box_yaw_rate_rad_s,
+                             -max_offset_m_, max_offset_m_);
+  }
+  shift_m_ =
+      std::clamp(shift_m_ - centre_rate_per_s_ * dt * (HandOffset(o) - want_offset), -max_shift_m_, max_shift_m_);
+  posture_.Apply(shift_m_, lift_m_, 1.0, in);
+  // When to stop and re-plan.
+  const double turn = WrapAngle(PathHeading(o, lookahead_m_) - box_heading);
+  // A turning stroke is kept short: an off-centre push turns the box steadily for a few
+  // centimetres of travel, then the turn runs away.
+  const double limit_m = turn_sign_ != 0 && angle_gain_ <= 0.0 ? turn_stroke_m_ : stroke_m_;
+  const bool far = std::hypot(o.box.x_m - box_x0_, o.box.y_m - box_y0_) >= limit_m;
+  // Steering by the contact offset alone (no push angle), the stroke is over once the box
+  // has turned to the path, or when it needs a turn a straight stroke cannot give.
+  const bool by_offset = angle_gain_ <= 0.0 && shift_gain_m_per_rad_ <= 0.0;
+  const bool turned = by_offset && turn_sign_ != 0 && turn * turn_sign_ <= 0.0;
+  const bool needs_turn = by_offset && turn_sign_ == 0 && std::abs(turn) > 2.0 * turn_tol_rad_;
+  const bool askew = std::abs(WrapAngle(o.robot.yaw_rad - box_heading)) > max_rel_rad_;
+  // The arms are at the end of their shift and the contact still drifts: re-line-up.
+  const bool drifted = std::abs(shift_m_) >= max_shift_m_ && std::abs(HandOffset(o) - want_offset) > max_drift_m_;
+  done_ = done_ || far || turned || needs_turn || askew || drifted;
+}
+
+void BackOff::Declare(Schema* k, BackOff* b) {
+  b->posture_.Declare(k);
+  k->Number("params.speed_m_s", &b->speed_m_s_, 0.0, 1.0);
+  k->Number("params.k_v", &b->k_v_, 0.1, 10.0);
+  k->Number("params.ease_s", &b->ease_s_, 0.0, 5.0);
+  k->Number("params.retract_s", &b->retract_s_, 0.0, 5.0);
+  k->Number("params.retract", &b->retract_, 0.0, 1.0);
+}
+
+void BackOff::Start(const Observation& o) {
+  yaw_cmd_ = o.self.phi_h_rad;
+  lean0_rad_ = o.self.theta_h_rad;
+  have_arms_ = false;
+}
+
+void BackOff::Act(const Observation&, double t, Intent* in) {
+  // The arms start from wherever the last phase left them (a shifted push included): the
+  // hands must not slide across the face on the way off it.
+  if (!have_arms_) {
+    arms0_ = in->arm_q_rad;
+    have_arms_ = true;
+  }
+  // Stop pushing first (the lean eases to upright), then take the hands off the face (a
+  // robot that turns or rocks while its hands still rest on the box drags the box round by
+  // their friction), then back away.
+  const double ease = ease_s_ > 0.0 ? std::min(1.0, t / ease_s_) : 1.0;
+  const double f = retract_s_ > 0.0 ? std::clamp((t - ease_s_) / retract_s_, 0.0, 1.0) : 1.0;
+  in->lean_rad = ease < 1.0 ? (1.0 - ease) * lean0_rad_ : (f < 1.0 ? 0.0 : -std::clamp(speed_m_s_ / k_v_, 0.0, 0.15));
+  in->yaw_rad = yaw_cmd_;
+  Intent back;
+  posture_.Apply(0.0, 0.0, retract_, &back);
+  for (int a = 0; a < kArms; ++a) {
+    for (int j = 0; j < kArmJoints; ++j) in->arm_q_rad[a][j] = (1.0 - f) * arms0_[a][j] + f * back.arm_q_rad[a][j];
+  }
 }
 
 void LiftBox::Declare(Schema* k, LiftBox* b) {

@@ -38,6 +38,28 @@ class ApproachBox final : public Behaviour {
   double yaw_cmd_ = 0.0, last_t_ = 0.0;
 };
 
+// Lines up for the next push stroke (P/P): picks the stance from the box and slot it sees —
+// behind the pushed face, square to it, offset sideways when the box must turn (right of
+// centre turns it left) — turns toward the stance and drives there, turns square to the
+// face, then creeps forward until the hands touch. A differential drive cannot step
+// sideways, so it turns, drives and turns rather than steering onto a line.
+class LineUp final : public Behaviour {
+ public:
+  static void Declare(Schema* k, LineUp* b);
+  void Start(const Observation& o) override;
+  void Act(const Observation& o, double t, Intent* in) override;
+
+ private:
+  enum class Stage { kGoto, kAlign, kCreep };
+  PushPosture posture_;
+  double standoff_m_ = 0.35, turn_tol_rad_ = 0.05, offset_gain_m_per_rad_ = 0.2, max_offset_m_ = 0.02;
+  double lookahead_m_ = 0.8, speed_m_s_ = 0.2, creep_m_s_ = 0.05, k_v_ = 3.0, k_y_ = 1.5;
+  double yaw_gain_per_s_ = 2.0, steer_lead_ = 0.5, tol_m_ = 0.02, align_tol_rad_ = 0.01;
+  double arms_in_ = 0.7;  // arm reach while manoeuvring, share of the push posture
+  double yaw_cmd_ = 0.0, last_t_ = 0.0, offset_m_ = 0.0, creep_start_s_ = -1.0;
+  Stage stage_ = Stage::kGoto;
+};
+
 // Pushes the box into the slot in π_s(D): a speed loop on the box's speed sets the lean
 // (DCM) target; π_y(P) steers the robot's heading onto the pure-pursuit path heading with
 // over-steer on the box's heading error; the hands shift sideways to turn the box (r).
@@ -56,6 +78,66 @@ class PushBox final : public Behaviour {
   double shift_gain_m_per_rad_ = 0.15, shift_damping_m_s_per_rad_ = 0.3, max_shift_m_ = 0.04, lift_m_ = 0.0;
   double yaw_cmd_ = 0.0, integral_rad_ = 0.0, bias_rad_ = 0.0, last_t_ = 0.0;
   double shift_m_ = 0.0, hand_half_span_m_ = 0.1, yaw_bias_rad_ = 0.0;
+};
+
+// The lean a pusher holds, found by feel: the pilot does not know the box's mass or
+// friction, so while the box is stuck it leans in slowly (ramp) until it gives, and once it
+// slides a PI loop on the box's speed keeps it going without shoving a light box away.
+struct PushLean {
+  double lean_ff_rad = 0.04, k_lean = 0.1, ki_lean = 0.1, ramp_rad_s = 0.03, max_lean_rad = 0.16, adapt_per_s = 1.0;
+  void Declare(Schema* k);
+  void Start();
+  // Sets in->lean_rad for the box speed wanted.
+  void Act(const Observation& o, double v_want_m_s, double dt_s, Intent* in);
+
+ private:
+  double integral_rad_ = 0.0, bias_rad_ = 0.0;
+};
+
+// One push stroke of the slotting pilot (paper §V-A, Fig. 5): in π_s(D) the robot pushes
+// square to the box's face from where the approach put it; the contact offset the approach
+// chose turns the box (the r-adjustment, Fig. 5D/E). The stroke ends (Done) — and the pilot
+// backs off to re-plan from what it sees — once the box has gone stroke_m, has turned to
+// the heading the path wants, needs a turn it is not getting, or is no longer square to
+// the robot (a hand about to lose the face).
+class PushStroke final : public Behaviour {
+ public:
+  static void Declare(Schema* k, PushStroke* b);
+  void Start(const Observation& o) override;
+  void Act(const Observation& o, double t, Intent* in) override;
+  bool Done() const override { return done_; }
+
+ private:
+  PushPosture posture_;
+  PushLean lean_;
+  double speed_m_s_ = 0.15, final_speed_m_s_ = 0.06, slow_within_m_ = 0.6, lookahead_m_ = 0.8;
+  double stroke_m_ = 0.5, turn_stroke_m_ = 0.08, turn_tol_rad_ = 0.05, max_rel_rad_ = 0.14, max_drift_m_ = 0.05,
+         lift_m_ = 0.08;
+  double angle_gain_ = 0.0, max_angle_rad_ = 0.05;  // push angle per rad of turn wanted
+  double angle_damping_s_ = 0.0;                    // ... less this per rad/s of box turn rate
+  double max_curvature_per_m_ = 0.4, heading_cmd_ = 0.0;
+  double shift_gain_m_per_rad_ = 0.0, shift_damping_m_s_per_rad_ = 0.0, max_offset_m_ = 0.03;
+  double centre_rate_per_s_ = 0.0, max_shift_m_ = 0.08, shift_m_ = 0.0;
+  double k_y_ = 1.5, yaw_gain_per_s_ = 1.0, steer_lead_ = 0.3;
+  double yaw_cmd_ = 0.0, last_t_ = 0.0, box_x0_ = 0.0, box_y0_ = 0.0, offset0_m_ = 0.0;
+  int turn_sign_ = 0;  // +1 turning left, −1 right, 0 a straight stroke
+  bool done_ = false;
+};
+
+// Backs away from the box in π_s(P): hands drawn back off the face, then a lean back with
+// the heading held — the pause between push strokes in which the pilot re-plans.
+class BackOff final : public Behaviour {
+ public:
+  static void Declare(Schema* k, BackOff* b);
+  void Start(const Observation& o) override;
+  void Act(const Observation& o, double t, Intent* in) override;
+
+ private:
+  PushPosture posture_;
+  double speed_m_s_ = 0.15, k_v_ = 3.0, ease_s_ = 0.0, retract_s_ = 0.4, retract_ = 0.8;
+  double yaw_cmd_ = 0.0, lean0_rad_ = 0.0;
+  std::array<std::array<double, kArmJoints>, kArms> arms0_{};
+  bool have_arms_ = false;
 };
 
 // Lifts the hands (arm raise) while keeping the push lean, to unload the box's stuck corner

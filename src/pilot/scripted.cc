@@ -17,6 +17,29 @@ Mode ToMode(char c, Mode keep) {
   return keep;
 }
 
+void DeclareUntil(Schema* k, const std::string& p, Until* u) {
+  k->Number(p + ".time_s", &u->time_s, 0.0, 1e5);
+  k->Number(p + ".elapsed_s", &u->elapsed_s, 0.0, 1e5);
+  k->Number(p + ".turned_deg", &u->turned_deg, 0.0, 1e5);
+  k->Number(p + ".yaw_rate_below", &u->yaw_rate_below, 0.0, 100.0);
+  k->Number(p + ".distance_m", &u->distance_m, 0.0, 1e5);
+  k->Number(p + ".speed_below", &u->speed_below, 0.0, 100.0);
+  k->Number(p + ".box_gap_below_m", &u->box_gap_below_m, -1.0, 10.0);
+  k->Number(p + ".box_gap_above_m", &u->box_gap_above_m, 0.0, 10.0);
+  k->Number(p + ".box_seated_m", &u->box_seated_m, 0.0, 1.0);
+  k->Number(p + ".box_still_s", &u->box_still_s, 0.0, 1e5);
+  k->Number(p + ".moment_above_nm", &u->moment_above_nm, 0.0, 1e3);
+  k->Number(p + ".box_moved_m", &u->box_moved_m, 0.0, 1e3);
+  k->Bool(p + ".behaviour_done", &u->behaviour_done);
+  k->Bool(p + ".latched", &u->latched_value);
+  k->Number(p + ".timeout_s", &u->timeout_s, 0.0, 1e5);
+}
+
+// `latched` is a three-way condition (closed, open, or not asked): set only when present.
+void ReadLatched(const YAML::Node& cond, Until* u) {
+  if (cond && cond.IsMap() && cond["latched"]) u->latched = u->latched_value ? 1 : 0;
+}
+
 }  // namespace
 
 std::vector<std::string> BehaviourNames() {
@@ -52,23 +75,25 @@ PilotSpec LoadPilotFile(const std::string& path) {
     k.Enum("modes.s", &s_mode, {"P", "D"});
     k.Enum("modes.y", &y_mode, {"P", "D"});
     k.Enum("modes.a", &a_mode, {"P", "D"});
-    k.Number("until.time_s", &p.until.time_s, 0.0, 1e5);
-    k.Number("until.elapsed_s", &p.until.elapsed_s, 0.0, 1e5);
-    k.Number("until.turned_deg", &p.until.turned_deg, 0.0, 1e5);
-    k.Number("until.yaw_rate_below", &p.until.yaw_rate_below, 0.0, 100.0);
-    k.Number("until.distance_m", &p.until.distance_m, 0.0, 1e5);
-    k.Number("until.speed_below", &p.until.speed_below, 0.0, 100.0);
-    k.Number("until.box_gap_below_m", &p.until.box_gap_below_m, -1.0, 10.0);
-    k.Number("until.box_seated_m", &p.until.box_seated_m, 0.0, 1.0);
-    k.Number("until.box_still_s", &p.until.box_still_s, 0.0, 1e5);
-    k.Number("until.moment_above_nm", &p.until.moment_above_nm, 0.0, 1e3);
-    k.Number("until.box_moved_m", &p.until.box_moved_m, 0.0, 1e3);
-    k.Number("until.timeout_s", &p.until.timeout_s, 0.0, 1e5);
-    bool latched = false;
-    k.Bool("until.latched", &latched);
-    k.ApplyDocument(ph, path, {"params"});  // params are the behaviour's to check
-    if (ph["until"] && ph["until"].IsMap() && ph["until"]["latched"]) p.until.latched = latched ? 1 : 0;
+    k.String("next", &p.next);
+    DeclareUntil(&k, "until", &p.until);
+    k.ApplyDocument(ph, path, {"params", "branches"});  // params are the behaviour's to check
+    ReadLatched(ph["until"], &p.until);
     const YAML::Node params = ph["params"];
+    if (const YAML::Node branches = ph["branches"]) {
+      if (!branches.IsSequence())
+        throw InputError(Where(path, branches) + ": branches: expected a list of {when, next}");
+      for (const auto& b : branches) {
+        Branch br;
+        Schema bk;
+        DeclareUntil(&bk, "when", &br.when);
+        bk.String("next", &br.next);
+        bk.ApplyDocument(b, path);
+        ReadLatched(b["when"], &br.when);
+        if (br.next.empty()) throw InputError(Where(path, b) + ": branches: next: missing (expected a phase name)");
+        p.branches.push_back(br);
+      }
+    }
     if (p.behaviour.empty()) throw InputError(where + ": phase: behaviour: missing");
     p.s = s_mode[0];
     p.y = y_mode[0];
@@ -76,6 +101,19 @@ PilotSpec LoadPilotFile(const std::string& path) {
     MakeBehaviour(p.behaviour, params, path, where, spec.settings);  // validates the params
     spec.phases.push_back(p);
     spec.params.push_back(params ? YAML::Clone(params) : YAML::Node());
+  }
+  // Phase names a `next` may use: resolved now, so a typo is an error before the run.
+  auto resolve = [&](const std::string& name, const std::string& where) {
+    std::string known;
+    for (size_t i = 0; i < spec.phases.size(); ++i) {
+      if (spec.phases[i].name == name) return static_cast<int>(i);
+      if (!spec.phases[i].name.empty()) known += (known.empty() ? "" : ", ") + spec.phases[i].name;
+    }
+    throw InputError(where + ": next: no phase named " + Quoted(name) + " (phases: " + known + ")");
+  };
+  for (auto& p : spec.phases) {
+    if (!p.next.empty()) p.next_index = resolve(p.next, p.where);
+    for (auto& b : p.branches) b.next_index = resolve(b.next, p.where);
   }
   if (spec.name.empty()) spec.name = std::filesystem::path(path).stem().string();
   return spec;
@@ -113,8 +151,7 @@ void ScriptedPilot::StartPhase(int i, const Observation& obs) {
   behaviours_[i]->Start(obs);
 }
 
-bool ScriptedPilot::PhaseDone(const Observation& obs) const {
-  const Until& u = phases_[phase_].until;
+bool ScriptedPilot::Holds(const Until& u, const Observation& obs) const {
   const double elapsed = obs.time_s - phase_start_s_;
   if (u.timeout_s >= 0.0 && elapsed >= u.timeout_s) return true;
   bool any = false, all = true;
@@ -130,13 +167,24 @@ bool ScriptedPilot::PhaseDone(const Observation& obs) const {
   check(u.distance_m >= 0.0, std::hypot(obs.robot.x_m - start_x_, obs.robot.y_m - start_y_) >= u.distance_m);
   check(u.speed_below >= 0.0, std::abs(obs.robot_speed_m_s) < u.speed_below);
   check(u.box_gap_below_m > -1e9, HandGap(obs) < u.box_gap_below_m);
+  check(u.box_gap_above_m >= 0.0, HandGap(obs) > u.box_gap_above_m);
   check(u.box_seated_m >= 0.0, SeenSeated(obs, u.box_seated_m, 0.15));
   // "Not moving" counts from the phase's start at the earliest.
   check(u.box_still_s >= 0.0, obs.time_s - std::max(box_moved_s_, phase_start_s_) >= u.box_still_s);
   check(u.moment_above_nm >= 0.0, std::abs(obs.haptic_moment_nm) > u.moment_above_nm);
   check(u.latched >= 0, obs.latched == (u.latched == 1));
   check(u.box_moved_m >= 0.0, std::hypot(obs.box.x_m - box_start_x_, obs.box.y_m - box_start_y_) >= u.box_moved_m);
+  check(u.behaviour_done, behaviours_[phase_]->Done());
   return any && all;
+}
+
+int ScriptedPilot::NextPhase(const Observation& obs) const {
+  const PhaseSpec& p = phases_[phase_];
+  for (const auto& b : p.branches) {
+    if (Holds(b.when, obs)) return b.next_index;
+  }
+  if (Holds(p.until, obs)) return p.next_index >= 0 ? p.next_index : phase_ + 1;
+  return -1;
 }
 
 void ScriptedPilot::Act(const Observation& obs, Intent* intent) {
@@ -151,7 +199,13 @@ void ScriptedPilot::Act(const Observation& obs, Intent* intent) {
 
   if (obs.box_speed_m_s >= 0.01) box_moved_s_ = obs.time_s;
   if (phase_ < 0) StartPhase(0, obs);
-  while (!finished() && PhaseDone(obs)) StartPhase(phase_ + 1, obs);
+  // At most one pass over the phases per step: a loop whose exits all hold at once (a
+  // mistake in the file) then advances one phase per step instead of hanging.
+  for (size_t n = 0; n < phases_.size() && !finished(); ++n) {
+    const int next = NextPhase(obs);
+    if (next < 0) break;
+    StartPhase(next, obs);
+  }
 
   Intent in = held_;
   if (!finished()) {

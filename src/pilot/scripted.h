@@ -38,6 +38,9 @@ struct Until {
   double moment_above_nm = -1.0;  // |haptic moment| felt above this
   double box_moved_m = -1.0;      // the box has moved this far since the phase began
   int latched = -1;               // the grip on the bar is closed (1) or open (0); −1: not set
+  bool latched_value = false;     // as read (latched is set from it when the key is present)
+  double box_gap_above_m = -1.0;  // both hands are farther than this from the pushed face
+  bool behaviour_done = false;    // the behaviour says its job is done (e.g. a push stroke ended)
   double timeout_s = -1.0;        // ends the phase whatever the rest say
 };
 
@@ -47,6 +50,16 @@ class Behaviour {
   virtual ~Behaviour() = default;
   virtual void Start(const Observation& /*o*/) {}
   virtual void Act(const Observation& o, double phase_time_s, Intent* intent) = 0;
+  // For `until: {behaviour_done: true}`: behaviours that end themselves say so here.
+  virtual bool Done() const { return false; }
+};
+
+// A conditional exit from a phase: when `when` holds, go to phase `next` (checked in order,
+// before `until`). Lets a pilot loop (push, back off, re-approach) as a small state machine.
+struct Branch {
+  Until when;
+  std::string next;
+  int next_index = -1;  // resolved after the whole file is read
 };
 
 struct PhaseSpec {
@@ -54,6 +67,9 @@ struct PhaseSpec {
   std::string behaviour;
   char s = '-', y = '-', a = '-';  // 'P', 'D', or '-' to keep the previous phase's mode
   Until until;
+  std::string next;     // phase to go to when `until` holds (default: the following one)
+  int next_index = -1;  // resolved: −1 the following phase
+  std::vector<Branch> branches;
   std::string where;  // file:line of the phase, for messages
 };
 
@@ -84,7 +100,8 @@ class ScriptedPilot final : public Pilot {
 
  private:
   void StartPhase(int i, const Observation& obs);
-  bool PhaseDone(const Observation& obs) const;
+  bool Holds(const Until& u, const Observation& obs) const;
+  int NextPhase(const Observation& obs) const;  // −1: stay
 
   PilotSpec spec_;
   PilotSettings settings_;

@@ -21,7 +21,7 @@ struct MjcfOptions {
   // rolling is close to the no-slip of the controller's cart-pole model.
   std::string wheel_solimp = "0.99 0.999 0.0005";
   std::string wheel_solref = "0.004 1";
-  double hand_friction = 0.8;
+  double hand_friction = 0.3;
   double arm_armature = 0.002;  // reflected rotor inertia of the geared arm motors, kg·m²
   double touch_margin_m = 0.003;
 };
