@@ -4,7 +4,7 @@
      the slot, the obstacle and the robot and set the box mass and friction. -->
 <mujoco model="dlmsim_box">
   <compiler angle="radian" autolimits="true"/>
-  <option timestep="0.001" integrator="Euler" cone="pyramidal"/>
+  <option timestep="0.001" integrator="Euler" cone="elliptic"/>
   <size nconmax="200" njmax="600"/>
   <visual>
     <global offwidth="1280" offheight="720"/>

@@ -15,7 +15,7 @@ phases:
     modes: {s: D}
     params: {$pp}
     branches:
-      - {when: {box_seated_m: 0.03, box_still_s: 0.5}, next: done}
+      - {when: {box_seated_m: ${SEAT:-0.012}, box_seated_yaw_rad: ${SEATYAW:-0.05}, box_still_s: 0.5}, next: done}
     until: {behaviour_done: true}
   - name: release
     behaviour: back_off
@@ -35,5 +35,6 @@ phases:
   - name: rest
     behaviour: hold
 EOP
-sed "s|/tmp/s/p1.yaml|/tmp/s/ps_$n.yaml|; s/duration_s: 60/duration_s: 120/" s1.yaml > ss_$n.yaml
-/tmp/b/dlmsim run ss_$n.yaml --out o_$n "$@" > /dev/null; echo "$n rc=$?"
+SLOT=${SLOT:-2.7, 0.7, 25}; MASS=${MASS:-10.5}; BOX=${BOX:-0.7, 0.0, 0.0}
+sed "s|/tmp/slotwip/p1.yaml|/tmp/slotwip/ps_$n.yaml|; s/duration_s: 60/duration_s: ${D:-300}/; s/mass_kg: 10.5/mass_kg: $MASS/; s/pose: \[0.7, 0.0, 0.0\]/pose: [$BOX]/; s/pose: \[2.7, 0.7, 25.0\]/pose: [$SLOT]/" s1.yaml > ss_$n.yaml
+/tmp/wt-wip/build/dlmsim run ss_$n.yaml --out o_$n "$@" > /dev/null; echo "$n rc=$?"

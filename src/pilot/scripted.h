@@ -33,7 +33,8 @@ struct Until {
   double distance_m = -1.0;       // robot travel since the phase began
   double speed_below = -1.0;      // |robot speed| below, m/s
   double box_gap_below_m = -1e9;  // a robot hand is closer than this to the pushed face (set: > −1e9)
-  double box_seated_m = -1.0;     // the box looks home: centre within this of the seat, heading within 0.15 rad
+  double box_seated_m = -1.0;     // the box looks home: centre within this of the seat, heading within
+  double box_seated_yaw_rad = 0.15;  // ... this of the slot's
   double box_still_s = -1.0;      // the box has not moved (speed < 0.01 m/s) for this long
   double moment_above_nm = -1.0;  // |haptic moment| felt above this
   double box_moved_m = -1.0;      // the box has moved this far since the phase began
