@@ -1,18 +1,18 @@
-# Stroke pilot that slots the box (docs/wip/SLOTTING.md, "Elliptic friction cones"): line_up
-# (P/P/P) -> push_stroke (D) -> release (D) -> back_off (P) -> line_up ..., until the box
-# is seen seated (1.2 cm, 0.05 rad), then it backs away.
+# Stroke pilot that slots the box (docs/wip/SLOTTING.md, session 2): line_up (P/P/P) ->
+# push_stroke (D) -> release (D) -> back_off (P) -> line_up ..., aiming at the slot axis
+# 0.5 m out (pre_slot_m), until the box is seen seated (1.2 cm, 0.05 rad); then it backs away.
 name: slot
 settings: {reaction_delay_s: 0.15, balance: {pitch_omega_n: 6}}
 phases:
   - name: approach
     behaviour: line_up
     modes: {s: P, y: P, a: P}
-    params: {hand_spread_m: -0.09, hand_down_m: 0.55, max_offset_m: 0.05, offset_gain_m_per_rad: 0.5, turn_tol_rad: 0.03, lookahead_m: 1.5, steer_lead: 1.0, tol_m: 0.02, align_tol_rad: 0.02}
+    params: {hand_spread_m: -0.09, hand_down_m: 0.55, max_offset_m: 0.05, offset_gain_m_per_rad: 0.5, turn_tol_rad: 0.03, lookahead_m: 1.5, steer_lead: 1.0, tol_m: 0.02, align_tol_rad: 0.02, pre_slot_m: 0.5, min_ahead_m: 0.3}
     until: {box_gap_below_m: 0.03, timeout_s: 25}
   - name: push
     behaviour: push_stroke
     modes: {s: D}
-    params: {hand_spread_m: -0.09, hand_down_m: 0.55, ramp_rad_s: 0.004, speed_m_s: 0.05, k_lean: 0.6, ki_lean: 0.3, lift_m: 0.04, lean_ff_rad: 0.03, max_lean_rad: 0.15, stroke_m: 0.4, turn_tol_rad: 0.03, max_drift_m: 0.04, steer_lead: 0.0, yaw_gain_per_s: 0.0, centre_rate_per_s: 1.0, max_shift_m: 0.04, max_rel_rad: 0.1, lookahead_m: 1.5, turn_stroke_m: 0.15}
+    params: {hand_spread_m: -0.09, hand_down_m: 0.55, ramp_rad_s: 0.004, speed_m_s: 0.05, k_lean: 0.6, ki_lean: 0.3, lift_m: 0.04, lean_ff_rad: 0.03, max_lean_rad: 0.15, stroke_m: 0.4, turn_tol_rad: 0.03, max_drift_m: 0.04, steer_lead: 0.0, yaw_gain_per_s: 0.0, centre_rate_per_s: 1.0, max_shift_m: 0.04, max_rel_rad: 0.1, lookahead_m: 1.5, turn_stroke_m: 0.15, min_lean_rad: 0.0, pre_slot_m: 0.5, min_ahead_m: 0.3}
     branches:
       - {when: {box_seated_m: 0.012, box_seated_yaw_rad: 0.05, box_still_s: 0.5}, next: done}
     until: {behaviour_done: true}

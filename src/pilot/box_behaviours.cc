@@ -105,6 +105,8 @@ void LineUp::Declare(Schema* k, LineUp* b) {
   k->Number("params.offset_gain_m_per_rad", &b->offset_gain_m_per_rad_, 0.0, 2.0);
   k->Number("params.max_offset_m", &b->max_offset_m_, 0.0, 0.1);
   k->Number("params.lookahead_m", &b->lookahead_m_, 0.1, 5.0);
+  k->Number("params.pre_slot_m", &b->pre_slot_m_, 0.0, 3.0);
+  k->Number("params.min_ahead_m", &b->min_ahead_m_, 0.05, 3.0);
   k->Number("params.speed_m_s", &b->speed_m_s_, 0.0, 1.0);
   k->Number("params.creep_m_s", &b->creep_m_s_, 0.0, 0.5);
   k->Number("params.k_v", &b->k_v_, 0.1, 10.0);
@@ -122,7 +124,7 @@ void LineUp::Start(const Observation& o) {
   stage_ = Stage::kGoto;
   creep_start_s_ = -1.0;
   const double h = BoxPushHeading(o);
-  const double turn = WrapAngle(PathHeading(o, lookahead_m_) - h);
+  const double turn = WrapAngle(PathHeading(o, lookahead_m_, pre_slot_m_, min_ahead_m_) - h);
   offset_m_ =
       std::abs(turn) <= turn_tol_rad_ ? 0.0 : std::clamp(-offset_gain_m_per_rad_ * turn, -max_offset_m_, max_offset_m_);
   // Already on the stance line (only the distance to the face is off): no need to turn
@@ -259,6 +261,7 @@ void PushLean::Declare(Schema* k) {
   k->Number("params.ki_lean", &ki_lean, 0.0, 5.0);
   k->Number("params.ramp_rad_s", &ramp_rad_s, 0.0, 1.0);
   k->Number("params.max_lean_rad", &max_lean_rad, 0.0, 0.4);
+  k->Number("params.min_lean_rad", &min_lean_rad, -1.0, 0.4);
   k->Number("params.adapt_per_s", &adapt_per_s, 0.0, 10.0);
 }
 
@@ -270,8 +273,9 @@ void PushLean::Start() {
 void PushLean::Act(const Observation& o, double v_want_m_s, double dt_s, Intent* in) {
   const double v_err = v_want_m_s - o.box_speed_m_s;
   const double rate = o.box_speed_m_s < kStuckSpeedMS ? ramp_rad_s : ki_lean * v_err;
-  integral_rad_ = std::clamp(integral_rad_ + rate * dt_s, -max_lean_rad, max_lean_rad);
-  const double lean = std::clamp(integral_rad_ + k_lean * v_err, -max_lean_rad, max_lean_rad);
+  const double lo = std::min(max_lean_rad, std::max(-max_lean_rad, min_lean_rad));
+  integral_rad_ = std::clamp(integral_rad_ + rate * dt_s, lo, max_lean_rad);
+  const double lean = std::clamp(integral_rad_ + k_lean * v_err, lo, max_lean_rad);
   // Holding a lean against the haptic push: the posture target adapts (as in `lean`).
   bias_rad_ = std::clamp(bias_rad_ + adapt_per_s * (lean - o.self.theta_h_rad) * dt_s, -0.3, 0.3);
   in->lean_rad = lean + bias_rad_;
@@ -284,6 +288,8 @@ void PushStroke::Declare(Schema* k, PushStroke* b) {
   k->Number("params.final_speed_m_s", &b->final_speed_m_s_, 0.0, 1.0);
   k->Number("params.slow_within_m", &b->slow_within_m_, 0.0, 5.0);
   k->Number("params.lookahead_m", &b->lookahead_m_, 0.1, 5.0);
+  k->Number("params.pre_slot_m", &b->pre_slot_m_, 0.0, 3.0);
+  k->Number("params.min_ahead_m", &b->min_ahead_m_, 0.05, 3.0);
   k->Number("params.stroke_m", &b->stroke_m_, 0.01, 10.0);
   k->Number("params.turn_stroke_m", &b->turn_stroke_m_, 0.01, 10.0);
   k->Number("params.turn_tol_rad", &b->turn_tol_rad_, 0.0, 0.5);
@@ -313,7 +319,7 @@ void PushStroke::Start(const Observation& o) {
   offset0_m_ = HandOffset(o);
   shift_m_ = 0.0;
   heading_cmd_ = o.robot.yaw_rad;
-  const double turn = WrapAngle(PathHeading(o, lookahead_m_) - BoxPushHeading(o));
+  const double turn = WrapAngle(PathHeading(o, lookahead_m_, pre_slot_m_, min_ahead_m_) - BoxPushHeading(o));
   turn_sign_ = std::abs(turn) <= turn_tol_rad_ ? 0 : (turn > 0.0 ? 1 : -1);
   done_ = false;
 }
@@ -327,7 +333,7 @@ void PushStroke::Act(const Observation& o, double, Intent* in) {
   // other way), so the heading the pilot asks for — the path's, over-steered by the box's
   // error — moves no faster than max_curvature_per_m per metre of box travel.
   if (angle_gain_ > 0.0) {
-    const double turn_now = WrapAngle(PathHeading(o, lookahead_m_) - box_heading);
+    const double turn_now = WrapAngle(PathHeading(o, lookahead_m_, pre_slot_m_, min_ahead_m_) - box_heading);
     const double target =
         WrapAngle(box_heading + std::clamp(angle_gain_ * turn_now - angle_damping_s_ * o.box_yaw_rate_rad_s,
                                            -max_angle_rad_, max_angle_rad_));
@@ -350,7 +356,7 @@ void PushStroke::Act(const Observation& o, double, Intent* in) {
   // it. The arms hold that offset as the robot drifts along the face.
   double want_offset = offset0_m_;
   if (shift_gain_m_per_rad_ > 0.0) {
-    const double err = WrapAngle(PathHeading(o, lookahead_m_) - box_heading);
+    const double err = WrapAngle(PathHeading(o, lookahead_m_, pre_slot_m_, min_ahead_m_) - box_heading);
     want_offset = std::clamp(-shift_gain_m_per_rad_ * err + shift_damping_m_s_per_rad_ * o.box_yaw_rate_rad_s,
                              -max_offset_m_, max_offset_m_);
   }
@@ -358,7 +364,7 @@ void PushStroke::Act(const Observation& o, double, Intent* in) {
       std::clamp(shift_m_ - centre_rate_per_s_ * dt * (HandOffset(o) - want_offset), -max_shift_m_, max_shift_m_);
   posture_.Apply(shift_m_, lift_m_, 1.0, in);
   // When to stop and re-plan.
-  const double turn = WrapAngle(PathHeading(o, lookahead_m_) - box_heading);
+  const double turn = WrapAngle(PathHeading(o, lookahead_m_, pre_slot_m_, min_ahead_m_) - box_heading);
   // A turning stroke is kept short: an off-centre push turns the box steadily for a few
   // centimetres of travel, then the turn runs away.
   const double limit_m = turn_sign_ != 0 && angle_gain_ <= 0.0 ? turn_stroke_m_ : stroke_m_;

@@ -53,7 +53,8 @@ class LineUp final : public Behaviour {
   enum class Stage { kGoto, kAlign, kCreep };
   PushPosture posture_;
   double standoff_m_ = 0.35, turn_tol_rad_ = 0.05, offset_gain_m_per_rad_ = 0.2, max_offset_m_ = 0.02;
-  double lookahead_m_ = 0.8, speed_m_s_ = 0.2, creep_m_s_ = 0.05, k_v_ = 3.0, k_y_ = 1.5;
+  double lookahead_m_ = 0.8, pre_slot_m_ = 0.0, min_ahead_m_ = 0.15;
+  double speed_m_s_ = 0.2, creep_m_s_ = 0.05, k_v_ = 3.0, k_y_ = 1.5;
   double yaw_gain_per_s_ = 2.0, steer_lead_ = 0.5, tol_m_ = 0.02, align_tol_rad_ = 0.01;
   double arms_in_ = 0.7;  // arm reach while manoeuvring, share of the push posture
   double yaw_cmd_ = 0.0, last_t_ = 0.0, offset_m_ = 0.0, creep_start_s_ = -1.0;
@@ -85,6 +86,9 @@ class PushBox final : public Behaviour {
 // slides a PI loop on the box's speed keeps it going without shoving a light box away.
 struct PushLean {
   double lean_ff_rad = 0.04, k_lean = 0.1, ki_lean = 0.1, ramp_rad_s = 0.03, max_lean_rad = 0.16, adapt_per_s = 1.0;
+  // The least lean while pushing; 0 keeps a pusher from pulling back off the face when a
+  // light box runs ahead of the speed wanted (default: as far back as forward).
+  double min_lean_rad = -1.0;
   void Declare(Schema* k);
   void Start();
   // Sets in->lean_rad for the box speed wanted.
@@ -111,6 +115,7 @@ class PushStroke final : public Behaviour {
   PushPosture posture_;
   PushLean lean_;
   double speed_m_s_ = 0.15, final_speed_m_s_ = 0.06, slow_within_m_ = 0.6, lookahead_m_ = 0.8;
+  double pre_slot_m_ = 0.0, min_ahead_m_ = 0.15;
   double stroke_m_ = 0.5, turn_stroke_m_ = 0.08, turn_tol_rad_ = 0.05, max_rel_rad_ = 0.14, max_drift_m_ = 0.05,
          lift_m_ = 0.08;
   double angle_gain_ = 0.0, max_angle_rad_ = 0.05;  // push angle per rad of turn wanted

@@ -22,11 +22,11 @@ SlotView BoxInSlotFrame(const Observation& o) {
   return {c * dx + s * dy, -s * dx + c * dy, WrapAngle(BoxPushHeading(o) - o.slot.yaw_rad)};
 }
 
-double PathHeading(const Observation& o, double lookahead_m) {
+double PathHeading(const Observation& o, double lookahead_m, double pre_slot_m, double min_ahead_m) {
   const SlotView v = BoxInSlotFrame(o);
   // Aim at a point on the axis ahead of the box, but not beyond the seat: near the end the
   // aim point closes in, so the box comes in straight.
-  const double ahead = std::max(0.15, std::min(lookahead_m, -v.along_m));
+  const double ahead = std::max(min_ahead_m, std::min(lookahead_m, -v.along_m - pre_slot_m));
   return WrapAngle(o.slot.yaw_rad + std::atan2(-v.lateral_m, ahead));
 }
 

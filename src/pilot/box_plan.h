@@ -23,8 +23,10 @@ struct SlotView {
 SlotView BoxInSlotFrame(const Observation& o);
 
 // Pure pursuit onto the slot axis: the heading toward the point `lookahead_m` ahead of the
-// box's projection on the axis (never past the seat).
-double PathHeading(const Observation& o, double lookahead_m);
+// box's projection on the axis (never past the seat). A slow-turning pusher must be on the
+// axis before the bay's mouth: with pre_slot_m the aim point stays that far out from the
+// seat, closing in no nearer than min_ahead_m ahead of the box.
+double PathHeading(const Observation& o, double lookahead_m, double pre_slot_m = 0.0, double min_ahead_m = 0.15);
 
 // Distance from the nearer robot hand to the pushed face's plane (negative: pressing in), m.
 double HandGap(const Observation& o);
