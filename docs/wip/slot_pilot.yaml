@@ -12,7 +12,7 @@ phases:
   - name: push
     behaviour: push_stroke
     modes: {s: D}
-    params: {hand_spread_m: -0.09, hand_down_m: 0.55, ramp_rad_s: 0.004, speed_m_s: 0.05, k_lean: 0.6, ki_lean: 0.3, lift_m: 0.04, lean_ff_rad: 0.03, max_lean_rad: 0.15, stroke_m: 0.4, turn_tol_rad: 0.03, max_drift_m: 0.04, steer_lead: 0.0, yaw_gain_per_s: 0.0, centre_rate_per_s: 1.0, max_shift_m: 0.04, max_rel_rad: 0.1, lookahead_m: 1.5, turn_stroke_m: 0.15, min_lean_rad: 0.0, pre_slot_m: 0.5, min_ahead_m: 0.3}
+    params: {hand_spread_m: -0.09, hand_down_m: 0.55, ramp_rad_s: 0.004, speed_m_s: 0.05, k_lean: 0.6, ki_lean: 0.3, lift_m: 0.04, lean_ff_rad: 0.03, max_lean_rad: 0.15, stroke_m: 0.4, turn_tol_rad: 0.03, max_drift_m: 0.04, steer_lead: 0.0, yaw_gain_per_s: 0.0, centre_rate_per_s: 1.0, max_shift_m: 0.04, max_rel_rad: 0.1, lookahead_m: 1.5, turn_stroke_m: 0.15, min_lean_rad: 0.0, pre_slot_m: 0.5, min_ahead_m: 0.3, speed_m_s: 0.08, stroke_m: 0.6}
     branches:
       - {when: {box_seated_m: 0.012, box_seated_yaw_rad: 0.05, box_still_s: 0.5}, next: done}
     until: {behaviour_done: true}
