@@ -26,7 +26,7 @@ phases:
     behaviour: back_off
     modes: {s: P}
     params: {$(echo "$ap" | grep -o 'hand_spread_m: [-0-9.]*, hand_down_m: [0-9.]*')}
-    until: {box_gap_above_m: 0.3}
+    until: {box_gap_above_m: ${BG:-0.3}}
     next: approach
   - name: done
     behaviour: back_off
