@@ -25,10 +25,13 @@ void DeclareUntil(Schema* k, const std::string& p, Until* u) {
   k->Number(p + ".distance_m", &u->distance_m, 0.0, 1e5);
   k->Number(p + ".speed_below", &u->speed_below, 0.0, 100.0);
   k->Number(p + ".box_gap_below_m", &u->box_gap_below_m, -1.0, 10.0);
+  k->Number(p + ".box_gap_above_m", &u->box_gap_above_m, 0.0, 10.0);
   k->Number(p + ".box_seated_m", &u->box_seated_m, 0.0, 1.0);
+  k->Number(p + ".box_seated_yaw_rad", &u->box_seated_yaw_rad, 0.0, 1.0);
   k->Number(p + ".box_still_s", &u->box_still_s, 0.0, 1e5);
   k->Number(p + ".moment_above_nm", &u->moment_above_nm, 0.0, 1e3);
   k->Number(p + ".box_moved_m", &u->box_moved_m, 0.0, 1e3);
+  k->Bool(p + ".behaviour_done", &u->behaviour_done);
   k->Bool(p + ".latched", &u->latched_value);
   k->Number(p + ".timeout_s", &u->timeout_s, 0.0, 1e5);
 }
@@ -165,12 +168,14 @@ bool ScriptedPilot::Holds(const Until& u, const Observation& obs) const {
   check(u.distance_m >= 0.0, std::hypot(obs.robot.x_m - start_x_, obs.robot.y_m - start_y_) >= u.distance_m);
   check(u.speed_below >= 0.0, std::abs(obs.robot_speed_m_s) < u.speed_below);
   check(u.box_gap_below_m > -1e9, HandGap(obs) < u.box_gap_below_m);
-  check(u.box_seated_m >= 0.0, SeenSeated(obs, u.box_seated_m, 0.15));
+  check(u.box_gap_above_m >= 0.0, HandGap(obs) > u.box_gap_above_m);
+  check(u.box_seated_m >= 0.0, SeenSeated(obs, u.box_seated_m, u.box_seated_yaw_rad));
   // "Not moving" counts from the phase's start at the earliest.
   check(u.box_still_s >= 0.0, obs.time_s - std::max(box_moved_s_, phase_start_s_) >= u.box_still_s);
   check(u.moment_above_nm >= 0.0, std::abs(obs.haptic_moment_nm) > u.moment_above_nm);
   check(u.latched >= 0, obs.latched == (u.latched == 1));
   check(u.box_moved_m >= 0.0, std::hypot(obs.box.x_m - box_start_x_, obs.box.y_m - box_start_y_) >= u.box_moved_m);
+  check(u.behaviour_done, behaviours_[phase_]->Done());
   return any && all;
 }
 

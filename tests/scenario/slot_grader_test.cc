@@ -312,12 +312,16 @@ TEST_F(SlotGraderTest, CompletionTimeIsWhenTheBoxWasPlacedForGood) {
 }
 
 TEST_F(SlotGraderTest, StuckTimeCountsPushingWhileTheBoxStandsStill) {
-  // The box's −x face pressed 2 mm into the left hand (as in plant_test's touch check).
+  // The left arm raised forward (shoulder pitch −0.7 rad) so the hand is well ahead of the
+  // wheels, and the box's −x face pressed 5 mm into it: the contact carries more than the 5 N
+  // that counts as a push.
   scenario_.grading.fidelity = true;
   mjData* d = plant_->mutable_data();
   const int hand = plant_->index().hand_body[0];
+  d->qpos[plant_->index().arm_qpos[0][2]] = -0.7;
+  plant_->Forward();
   mjtNum* q = d->qpos + world_.box_qpos;
-  q[0] = d->xpos[3 * hand] + 0.025 + kHx - 0.002;
+  q[0] = d->xpos[3 * hand] + 0.025 + kHx - 0.005;
   q[1] = d->xpos[3 * hand + 1];
   q[2] = 0.15;
   plant_->Forward();
