@@ -1,5 +1,6 @@
 #include "control/robot_controller.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace dlmsim::control {
@@ -145,7 +146,11 @@ void RobotController::Update(const RobotSensors& s, const HmiSample& sample, Com
     status_.wheel_force_n = status_.sagittal_torque_nm = status_.yaw_torque_nm = 0.0;
   } else {
     const double force = sagittal_.Update(status_.u_s, b, h.theta_h_rad, h.dtheta_h_rad_s, dt);
-    const double tau_y = yaw_.Update(status_.u_y, b, h.phi_h_rad, h.dphi_h_rad_s);
+    // Balance before heading: the yaw torque gets only the wheels' headroom left by the
+    // sagittal torque, so a large heading step cannot saturate the wheels and take the
+    // pitch loop's authority away (the robot would fall).
+    const double headroom = std::max(0.0, model_.body().wheel_effort_nm - 0.5 * std::abs(force * r));
+    const double tau_y = std::clamp(yaw_.Update(status_.u_y, b, h.phi_h_rad, h.dphi_h_rad_s), -headroom, headroom);
     status_.wheel_force_n = force;
     status_.sagittal_torque_nm = force * r;
     status_.yaw_torque_nm = tau_y;

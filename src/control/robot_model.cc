@@ -145,7 +145,7 @@ RobotModel RobotModel::FromUrdfString(const std::string& xml, const std::string&
   model.ForwardKinematics(q, &poses);
   double body_mass = 0.0, wheel_mass = 0.0;
   Eigen::Vector3d body_moment = Eigen::Vector3d::Zero();
-  double body_iyy_axle = 0.0, izz = 0.0, wheel_spin = 0.0;
+  double body_iyy_axle = 0.0, izz = 0.0, wheel_spin = 0.0, wheel_effort = 1e9;
   std::array<Eigen::Vector3d, 2> wheel_pos;
   for (int w = 0; w < 2; ++w) {
     const int i = model.LinkIndex(kWheel[w]);
@@ -154,6 +154,7 @@ RobotModel RobotModel::FromUrdfString(const std::string& xml, const std::string&
     if (!wl.moving) throw InputError(source + ": wheel '" + wl.name + "' needs a continuous joint");
     wheel_pos[w] = poses[i].translation();
     wheel_mass += wl.mass_kg;
+    wheel_effort = std::min(wheel_effort, wl.effort_nm);
     const Eigen::Vector3d axis_root = poses[i].linear() * wl.axis;
     wheel_spin += axis_root.dot(poses[i].linear() * wl.inertia_com * poses[i].linear().transpose() * axis_root);
   }
@@ -179,6 +180,7 @@ RobotModel RobotModel::FromUrdfString(const std::string& xml, const std::string&
     model.fixed_moment_ += model.links_[i].mass_kg * (poses[i] * model.links_[i].com_m - axle);
   }
   b.wheel_mass_kg = wheel_mass;
+  b.wheel_effort_nm = wheel_effort;
   b.body_mass_kg = body_mass;
   b.total_mass_kg = body_mass + wheel_mass;
   b.track_m = (wheel_pos[0] - wheel_pos[1]).norm();

@@ -50,6 +50,7 @@ struct BodyParameters {
   double wheel_mass_kg = 0.0;  // both wheels
   double body_mass_kg = 0.0;   // everything but the wheels
   double wheel_radius_m = 0.0;
+  double wheel_effort_nm = 0.0;  // the smaller wheel joint effort limit (URDF), N·m
   double track_m = 0.0;             // wheel separation d
   double wheel_spin_inertia = 0.0;  // both wheels, about the axle, kg·m²
   double com_height_m = 0.0;        // whole-robot CoM above the axle (h_R)
