@@ -295,6 +295,8 @@ void PushStroke::Declare(Schema* k, PushStroke* b) {
   k->Number("params.turn_tol_rad", &b->turn_tol_rad_, 0.0, 0.5);
   k->Number("params.max_rel_rad", &b->max_rel_rad_, 0.0, 1.0);
   k->Number("params.max_drift_m", &b->max_drift_m_, 0.0, 0.3);
+  k->Number("params.stuck_s", &b->stuck_s_, 0.0, 60.0);
+  k->Number("params.tip_rad", &b->tip_rad_, 0.05, 1.0);
   k->Number("params.angle_gain", &b->angle_gain_, 0.0, 5.0);
   k->Number("params.angle_damping_s", &b->angle_damping_s_, 0.0, 20.0);
   k->Number("params.max_curvature_per_m", &b->max_curvature_per_m_, 0.0, 10.0);
@@ -317,6 +319,7 @@ void PushStroke::Start(const Observation& o) {
   box_x0_ = o.box.x_m;
   box_y0_ = o.box.y_m;
   offset0_m_ = HandOffset(o);
+  last_moving_s_ = o.time_s;
   shift_m_ = 0.0;
   heading_cmd_ = o.robot.yaw_rad;
   const double turn = WrapAngle(PathHeading(o, lookahead_m_, pre_slot_m_, min_ahead_m_) - BoxPushHeading(o));
@@ -377,7 +380,13 @@ void PushStroke::Act(const Observation& o, double, Intent* in) {
   const bool askew = std::abs(WrapAngle(o.robot.yaw_rad - box_heading)) > max_rel_rad_;
   // The arms are at the end of their shift and the contact still drifts: re-line-up.
   const bool drifted = std::abs(shift_m_) >= max_shift_m_ && std::abs(HandOffset(o) - want_offset) > max_drift_m_;
-  done_ = done_ || far || turned || needs_turn || askew || drifted;
+  // Jammed (against a wall's end, say): leaning as hard as the pilot will and the box has
+  // not moved for stuck_s — back off and plan again rather than lean on until falling.
+  if (o.box_speed_m_s >= kStuckSpeedMS || !lean_.at_max()) last_moving_s_ = o.time_s;
+  const bool stuck = stuck_s_ > 0.0 && o.time_s - last_moving_s_ > stuck_s_;
+  // The robot tips further than any push needs (it leans on a box that will not give).
+  const bool tipping = std::abs(o.robot_pitch_rad) > tip_rad_;
+  done_ = done_ || far || turned || needs_turn || askew || drifted || stuck || tipping;
 }
 
 void BackOff::Declare(Schema* k, BackOff* b) {

@@ -91,6 +91,8 @@ struct PushLean {
   double min_lean_rad = -1.0;
   void Declare(Schema* k);
   void Start();
+  // The lean has reached its cap: the pilot will not push harder.
+  bool at_max() const { return integral_rad_ >= max_lean_rad - 1e-9; }
   // Sets in->lean_rad for the box speed wanted.
   void Act(const Observation& o, double v_want_m_s, double dt_s, Intent* in);
 
@@ -118,6 +120,8 @@ class PushStroke final : public Behaviour {
   double pre_slot_m_ = 0.0, min_ahead_m_ = 0.15;
   double stroke_m_ = 0.5, turn_stroke_m_ = 0.08, turn_tol_rad_ = 0.05, max_rel_rad_ = 0.14, max_drift_m_ = 0.05,
          lift_m_ = 0.08;
+  double stuck_s_ = 3.0, last_moving_s_ = 0.0;      // give up a stroke stuck this long at full lean
+  double tip_rad_ = 0.3;                            // ... or when the robot pitches beyond this
   double angle_gain_ = 0.0, max_angle_rad_ = 0.05;  // push angle per rad of turn wanted
   double angle_damping_s_ = 0.0;                    // ... less this per rad/s of box turn rate
   double max_curvature_per_m_ = 0.4, heading_cmd_ = 0.0;
