@@ -131,6 +131,17 @@ void BoxSlotGrader::Observe(const StepView& v) {
     return;
   }
   contact_.Observe(v);
+  // The paper's pattern (Fig. 5B): π_s(P) before the hands first touch the box, π_s(D)
+  // while they are on it.
+  const bool sagittal_d = v.controller->u_s == Mode::kD;
+  if (contact_.hand_contact()) touched_ = true;
+  if (!touched_) {
+    before_contact_s_ += dt;
+    if (!sagittal_d) before_contact_p_s_ += dt;
+  } else if (contact_.hand_contact()) {
+    in_contact_s_ += dt;
+    if (sagittal_d) in_contact_d_s_ += dt;
+  }
   const WorldIndex& w = *v.world;
   last_ = LocateBox(v.m, v.d, w, bay_);
   const bool placed = last_.outside_m <= g_.slot_tol_m && std::abs(last_.seat_gap_m) <= g_.seat_tol_m;
@@ -222,6 +233,9 @@ void BoxSlotGrader::Finish(const control::RobotController& /*ctrl*/, GradeReport
   r->metrics.emplace_back("max_abs_pitch_rad", max_pitch_);
   r->metrics.emplace_back("stuck_time_s", stuck_time_s_);
   r->metrics.emplace_back("contact_time_s", contact_.contact_time_s());
+  r->metrics.emplace_back("p_share_before_contact",
+                          before_contact_s_ > 0.0 ? before_contact_p_s_ / before_contact_s_ : 0.0);
+  r->metrics.emplace_back("d_share_in_contact", in_contact_s_ > 0.0 ? in_contact_d_s_ / in_contact_s_ : 0.0);
   if (g_.fidelity) {
     r->metrics.emplace_back("moment_correlation", contact_.moment_correlation());
     r->metrics.emplace_back("hand_force_error_rms_fraction", contact_.force_error_rms_fraction());

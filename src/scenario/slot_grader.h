@@ -63,6 +63,8 @@ class BoxSlotGrader final : public Grader {
   double box_path_m_ = 0.0, robot_path_m_ = 0.0;
   double max_pitch_ = 0.0;
   double stuck_time_s_ = 0.0;
+  bool touched_ = false;  // the hands have touched the box
+  double before_contact_s_ = 0.0, before_contact_p_s_ = 0.0, in_contact_s_ = 0.0, in_contact_d_s_ = 0.0;
   ContactFidelity contact_;
   FallContactDetector fall_;
 };
