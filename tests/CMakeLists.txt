@@ -47,6 +47,7 @@ dlmsim_test(pilot_test SOURCES pilot/pilot_test.cc LIBS dlmsim_sim LABELS scenar
 dlmsim_test(fault_test SOURCES sim/fault_test.cc LIBS dlmsim_sim LABELS scenario)
 dlmsim_test(telemanipulation_test SOURCES sim/telemanipulation_test.cc LIBS dlmsim_sim LABELS scenario)
 dlmsim_test(carry_test SOURCES sim/carry_test.cc LIBS dlmsim_sim LABELS scenario)
+dlmsim_test(slotting_test SOURCES sim/slotting_test.cc LIBS dlmsim_sim LABELS scenario TIMEOUT 600)
 dlmsim_test(trace_replay_test SOURCES sim/trace_replay_test.cc LIBS dlmsim_sim LABELS scenario)
 dlmsim_test(cli_test SOURCES app/cli_test.cc LIBS dlmsim_core LABELS scenario)
 dlmsim_test(arm_ik_test SOURCES control/arm_ik_test.cc LIBS dlmsim_control)

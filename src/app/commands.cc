@@ -80,7 +80,8 @@ void PrintTable(const std::string& name, const sim::RunResult& r, const std::str
 
 }  // namespace
 
-std::string DefaultScenarioPath() { return std::string(DLMSIM_SOURCE_DIR) + "/scenarios/station_keeping.yaml"; }
+// The default run is the paper's headline task: box slotting, destination 1, the 10.5 kg box.
+std::string DefaultScenarioPath() { return std::string(DLMSIM_SOURCE_DIR) + "/scenarios/box_slot_d1_10.5kg.yaml"; }
 
 int RunCommand(const RunOptions& o) {
   const auto wall_start = std::chrono::steady_clock::now();

@@ -91,8 +91,8 @@ class CliTest : public ::testing::Test {
   }
 
   // Runs the binary with `args` in `cwd` (the scratch dir by default), capturing stdout and
-  // stderr to files; kills it after kTimeoutS.
-  Outcome Run(const std::vector<std::string>& args, const std::string& cwd = "") {
+  // stderr to files; kills it after timeout_s.
+  Outcome Run(const std::vector<std::string>& args, const std::string& cwd = "", double timeout_s = kTimeoutS) {
     const std::string tag = dir_ + "/io/" + std::to_string(calls_++);
     const std::string out_path = tag + ".out";
     const std::string err_path = tag + ".err";
@@ -127,7 +127,7 @@ class CliTest : public ::testing::Test {
       const pid_t done = waitpid(pid, &status, WNOHANG);
       if (done == pid) break;
       const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-      if (done < 0 || elapsed > kTimeoutS) {
+      if (done < 0 || elapsed > timeout_s) {
         kill(pid, SIGKILL);
         waitpid(pid, &status, 0);
         r.timed_out = true;
@@ -140,7 +140,7 @@ class CliTest : public ::testing::Test {
     if (WIFSIGNALED(status)) r.code = 128 + WTERMSIG(status);
     r.out = ReadAll(out_path);
     r.err = ReadAll(err_path);
-    EXPECT_FALSE(r.timed_out) << "dlmsim did not finish within " << kTimeoutS << " s: " << Describe(args);
+    EXPECT_FALSE(r.timed_out) << "dlmsim did not finish within " << timeout_s << " s: " << Describe(args);
     EXPECT_NE(r.code, 126) << "could not set up the child process";
     EXPECT_NE(r.code, 127) << "could not exec " << kBinary;
     return r;
@@ -405,6 +405,18 @@ TEST_F(CliTest, ShorteningBelowThePushTimeExits2) {
   const Outcome r = Run({"run", kShipped, "--set", "duration_s=2", "--out", dir_ + "/out"});
   EXPECT_EQ(r.code, kExitInput);
   EXPECT_THAT(r.err, HasSubstr("disturbance.push.t_s"));
+}
+
+// With no scenario, `dlmsim run` runs the default: box slotting, destination 1, 10.5 kg.
+TEST_F(CliTest, DefaultRunSlotsTheHeavyBox) {
+  const std::string out_dir = dir_ + "/default";
+  const Outcome r = Run({"run", "--out", out_dir}, "", 120.0);  // 300 s simulated, ≈ 12 s
+  EXPECT_EQ(r.code, 0) << r.err;
+  EXPECT_THAT(r.out, HasSubstr("box_in_slot"));
+  Json j;
+  ASSERT_NO_THROW(j = Json::parse(ReadAll(out_dir + "/summary.json")));
+  EXPECT_EQ(j["scenario"], "box_slot_d1_10.5kg");
+  EXPECT_EQ(j["verdict"], "pass");
 }
 
 const std::vector<std::string> kShortRun = {"--set", "duration_s=2", "--set", "disturbance.push.t_s=1",

@@ -1,0 +1,19 @@
+# Box slotting (paper §V-A, Fig. 5). Destination 1: 2 m ahead and 0.7 m to the left, the slot turned 25°.
+# The pilot (pilots/box_slot.yaml) plans each push stroke from the box and slot it sees; π_s(P) to line up, π_s(D) to push, π_y(P), π_A(P)
+# with the hands placed off-centre to turn the box. Moment feedback off, as the paper's pilot
+# preferred for slotting.
+name: box_slot_d1_7.5kg
+description: Slot the 7.5 kg box at destination 1.
+task: box_slot
+duration_s: 250
+seed: 3
+pilot: pilots/box_slot.yaml
+feedback: {moment_gain: 0.0}
+world:
+  box:
+    mass_kg: 7.5
+    pose: [0.7, 0.0, 0.0]
+  slot:
+    pose: [2.7, 0.7, 25.0]
+grading:
+  upright_pitch_rad: 0.6

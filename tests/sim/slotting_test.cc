@@ -1,0 +1,83 @@
+// Box slotting (paper §V-A, Fig. 5): the closed-loop pilot generalises — the same pilot file
+// slots the box with the mass, friction, slot pose and robot start changed and with other
+// pilot seeds — and its mode use is the paper's: π_s(P) before contact, π_s(D) while pushing.
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "sim/run_helpers.h"
+
+namespace dlmsim::sim {
+namespace {
+
+using run_helpers::Crit;
+using run_helpers::Metric;
+using run_helpers::RunScenario;
+
+struct Variant {
+  const char* name;
+  const char* scenario;
+  std::vector<std::string> overrides;
+};
+
+void PrintTo(const Variant& v, std::ostream* os) { *os << v.name; }
+
+std::string Failing(const RunResult& r) {
+  std::string s = r.error ? r.error_reason : "";
+  for (const auto& c : r.report.criteria) {
+    if (!c.pass) s += (s.empty() ? "" : "; ") + c.name + ": " + c.reason;
+  }
+  return s;
+}
+
+// Every box scenario's pilot must not need an edit for these (the ranges: mass
+// 5–10.5 kg, friction 0.3–0.45, the slot moved ±0.3 m, the robot's start yaw ±15°).
+class SlotVariantTest : public ::testing::TestWithParam<Variant> {};
+
+TEST_P(SlotVariantTest, BoxEndsSeatedInTheBay) {
+  const Variant& v = GetParam();
+  const RunResult r = RunScenario(v.scenario, v.overrides);
+  EXPECT_FALSE(r.error) << r.error_reason;
+  EXPECT_EQ(r.verdict.verdict, "pass") << Failing(r);
+  EXPECT_TRUE(Crit(r, "box_in_slot").pass);
+  EXPECT_TRUE(Crit(r, "box_seated").pass);
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Ranges, SlotVariantTest,
+    ::testing::Values(Variant{"friction_045", "box_slot_d1_10.5kg", {"world.box.friction=0.45"}},
+                      Variant{"friction_030", "box_slot_d1_10.5kg", {"world.box.friction=0.3"}},
+                      Variant{"start_yaw_plus15", "box_slot_d1_7.5kg", {"world.robot.pose=[0,0,15]"}},
+                      Variant{"start_yaw_minus15", "box_slot_d1_7.5kg", {"world.robot.pose=[0,0,-15]"}},
+                      Variant{"slot_nearer_03", "box_slot_d2_7.5kg", {"world.slot.pose=[2.6,-1.1,-45]"}},
+                      Variant{"slot_further_03", "box_slot_d2_7.5kg", {"world.slot.pose=[3.2,-1.1,-45]"}},
+                      Variant{"slot_right_03", "box_slot_d1_5kg", {"world.slot.pose=[2.7,0.4,25]"}},
+                      Variant{"mass_9_slot_left_03",
+                              "box_slot_d2_10.5kg",
+                              {"world.box.mass_kg=9", "world.slot.pose=[2.9,-0.8,-45]"}}),
+    [](const ::testing::TestParamInfo<Variant>& i) { return std::string(i.param.name); });
+
+// Ten pilot seeds (sway, motor noise) on the heaviest box at destination 1.
+class SlotSeedTest : public ::testing::TestWithParam<int> {};
+
+TEST_P(SlotSeedTest, BoxEndsSeatedInTheBay) {
+  const RunResult r = RunScenario("box_slot_d1_10.5kg", {"seed=" + std::to_string(GetParam())});
+  EXPECT_FALSE(r.error) << r.error_reason;
+  EXPECT_EQ(r.verdict.verdict, "pass") << Failing(r);
+}
+
+INSTANTIATE_TEST_SUITE_P(Seeds, SlotSeedTest, ::testing::Range(1, 11));
+
+// Paper Fig. 5B: the pilot uses π_s(P) to line up before contact and π_s(D) while pushing;
+// switching between them many times over the run (one stroke at a time).
+TEST(SlotModesTest, PBeforeContactAndDWhilePushing) {
+  const RunResult r = RunScenario("box_slot_d2_10.5kg");
+  ASSERT_EQ(r.verdict.verdict, "pass") << Failing(r);
+  EXPECT_DOUBLE_EQ(Metric(r, "p_share_before_contact"), 1.0);
+  EXPECT_GT(Metric(r, "d_share_in_contact"), 0.8);
+  EXPECT_GE(Metric(r, "switches_s"), 6.0);
+}
+
+}  // namespace
+}  // namespace dlmsim::sim
