@@ -35,3 +35,7 @@ grading:
   interaction_peak_n: 15
   interaction_rms_n: 6
   follow_corr: 0.9
+# A compliant heading (PD_yaw 6 rad/s): the bar turns the robot with it. The default 25 rad/s
+# is for pushing, where the box must not drag the heading round.
+controller:
+  yaw_omega_n: 6

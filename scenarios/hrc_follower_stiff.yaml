@@ -40,3 +40,7 @@ grading:
 expect:
   verdict: fail
   failing: [interaction_force_peak, interaction_force_rms, robot_upright]
+# A compliant heading (PD_yaw 6 rad/s): the bar turns the robot with it. The default 25 rad/s
+# is for pushing, where the box must not drag the heading round.
+controller:
+  yaw_omega_n: 6

@@ -32,3 +32,7 @@ grading:
   arc_radius_m: 1.5
   arc_deg: 60
   path_rms_m: 0.15
+# A compliant heading (PD_yaw 6 rad/s): the bar turns the robot with it. The default 25 rad/s
+# is for pushing, where the box must not drag the heading round.
+controller:
+  yaw_omega_n: 6

@@ -142,6 +142,9 @@ struct Scenario {
   double video_rate_hz = 30.0;
   bool apply_switch_resets = true;  // controller.apply_switch_resets (ablation of Eq. 6/12)
   double watchdog_s = 0.1;          // controller.watchdog_s
+  // controller.yaw_omega_n: PD_yaw bandwidth, rad/s. Stiff (the default) so a pushed box
+  // cannot drag the heading round; a compliant follower carrying a bar turns with it.
+  double yaw_omega_n = 25.0;
   // safety.runaway_qvel: |qvel| bound (rad/s or m/s). Far above anything physical here (an
   // unloaded wheel of a fallen robot spins up to a few hundred rad/s under full torque).
   double runaway_qvel = 2000.0;

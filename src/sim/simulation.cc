@@ -122,6 +122,7 @@ Simulation::Simulation(const scenario::Scenario& s, const Paths& paths, const Si
       s.feedback.moment_mode == "full" ? control::MomentFeedbackMode::kFull : control::MomentFeedbackMode::kContactOnly;
   cc.moment.i_zh = hmi_.body().yaw_inertia;
   cc.watchdog_s = s.watchdog_s;
+  cc.loco.yaw_omega_n = s.yaw_omega_n;
   controller_ = std::make_unique<control::RobotController>(robot_model_, cc);
 
   plant_->ReadSensors(&sensors_);
