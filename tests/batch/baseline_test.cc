@@ -17,6 +17,8 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <nlohmann/json.hpp>
+
 #include "core/error.h"
 #include "test_paths.h"
 
@@ -469,6 +471,19 @@ TEST(BaselineCommandTest, NeedsExactlyOneOfOutAndCheck) {
   both.out = "a.json";
   both.check = "b.json";
   EXPECT_THROW(BaselineCommand(both), InputError);
+}
+
+// Every shipped scenario passes (an ablation passes when its expected failure holds): a
+// baseline regenerated over a broken scenario must not make the regression check accept it.
+TEST(CommittedBaselineTest, EveryShippedScenarioPasses) {
+  std::ifstream in(dlmsim::testing::SourceDir() + "/results/baseline.json");
+  ASSERT_TRUE(in.good());
+  const nlohmann::json j = nlohmann::json::parse(in);
+  ASSERT_TRUE(j.contains("scenarios"));
+  EXPECT_GE(j["scenarios"].size(), 17u);
+  for (const auto& [name, entry] : j["scenarios"].items()) {
+    EXPECT_EQ(entry.value("verdict", std::string()), "pass") << name << ": " << entry.value("reason", std::string());
+  }
 }
 
 }  // namespace
