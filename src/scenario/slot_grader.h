@@ -50,7 +50,6 @@ class BoxSlotGrader final : public Grader {
   double time_limit_s_ = 0.0;
   bool set_up_ = false;
   SlotBay bay_;
-  double slot_yaw_rad_ = 0.0;
   double t_s_ = 0.0;  // time of the last step observed
   BoxInBay last_;
   // Completion: the start of the present unbroken stretch in the bay and seated (< 0: not now).
