@@ -112,18 +112,7 @@ void CarryGrader::Observe(const StepView& v) {
 void CarryGrader::Finish(const control::RobotController& /*ctrl*/, GradeReport* r) {
   char buf[200];
   const double kRadToDeg = 180.0 / std::numbers::pi;
-  Criterion up{"robot_upright", max_pitch_ < g_.upright_pitch_rad && !fall_.detected(),
-               max_pitch_,      g_.upright_pitch_rad,
-               "rad",           ""};
-  if (!up.pass) {
-    if (fall_.detected()) {
-      std::snprintf(buf, sizeof(buf), "robot body touched the floor at t = %.3f s", fall_.time_s());
-    } else {
-      std::snprintf(buf, sizeof(buf), "|pitch| reached %.3f rad", max_pitch_);
-    }
-    up.reason = buf;
-  }
-  r->criteria.push_back(up);
+  UprightCriterion(max_pitch_, g_, fall_, r);
 
   // Held: both hands latched in time and still latched at the end, the bar never dropped.
   const bool in_time = latch_t_ >= 0.0 && latch_t_ <= g_.latch_by_s;
