@@ -88,11 +88,7 @@ void CarryGrader::Observe(const StepView& v) {
   const mjtNum* h = v.d->mocap_pos + 3 * w.collaborator_mocap;
   const double a = axis_[0] * (h[0] - hand0_[0]) + axis_[1] * (h[1] - hand0_[1]);
   const double b = axis_[0] * (p.x_m - base0_[0]) + axis_[1] * (p.y_m - base0_[1]);
-  sa_ += a;
-  sb_ += b;
-  saa_ += a * a;
-  sbb_ += b * b;
-  sab_ += a * b;
+  follow_.Add(a, b);
   max_hand_travel_m_ = std::max(max_hand_travel_m_, std::abs(a));
   max_base_travel_m_ = std::max(max_base_travel_m_, std::abs(b));
 
@@ -149,11 +145,7 @@ void CarryGrader::Finish(const control::RobotController& /*ctrl*/, GradeReport* 
   r->criteria.push_back(fr);
 
   const double n = static_cast<double>(n_);
-  double corr = 0.0;
-  if (n_ > 1) {
-    const double cov = sab_ - sa_ * sb_ / n, va = saa_ - sa_ * sa_ / n, vb = sbb_ - sb_ * sb_ / n;
-    corr = va > 0.0 && vb > 0.0 ? cov / std::sqrt(va * vb) : 0.0;
-  }
+  const double corr = follow_.R();
   const double path_rms = path_n_ ? std::sqrt(path_e2_ / static_cast<double>(path_n_)) : 0.0;
   const double swept_deg = max_swept_rad_ * kRadToDeg;
   if (!leader_) {

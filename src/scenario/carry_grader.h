@@ -6,6 +6,7 @@
 #ifndef DLMSIM_SCENARIO_CARRY_GRADER_H_
 #define DLMSIM_SCENARIO_CARRY_GRADER_H_
 
+#include "scenario/correlation.h"
 #include "scenario/grader.h"
 
 namespace dlmsim::scenario {
@@ -32,7 +33,7 @@ class CarryGrader final : public Grader {
   // Follower: displacements along the bar's axis at the latch, of the collaborator's hand
   // (a) and the robot base (b), for their correlation.
   double axis_[2] = {1.0, 0.0}, hand0_[2] = {0.0, 0.0}, base0_[2] = {0.0, 0.0};
-  double sa_ = 0.0, sb_ = 0.0, saa_ = 0.0, sbb_ = 0.0, sab_ = 0.0;
+  Correlation follow_;
   double max_hand_travel_m_ = 0.0, max_base_travel_m_ = 0.0;
   // Leader: the intended arc of the bar's centre, fixed at the latch.
   double centre_[2] = {0.0, 0.0}, psi0_ = 0.0, last_psi_ = 0.0, swept_rad_ = 0.0, max_swept_rad_ = 0.0;

@@ -107,20 +107,11 @@ void ContactFidelity::Observe(const StepView& v) {
   const double m = m_est_, t = m_true_;
   ++contact_n_;
   contact_time_s_ += v.m->opt.timestep;
-  sm_ += m;
-  st_ += t;
-  smm_ += m * m;
-  stt_ += t * t;
-  smt_ += m * t;
+  moment_.Add(m, t);
   peak_true_moment_nm_ = std::max(peak_true_moment_nm_, std::abs(t));
 }
 
-double ContactFidelity::moment_correlation() const {
-  if (contact_n_ <= 1) return 0.0;
-  const double n = static_cast<double>(contact_n_);
-  const double cov = smt_ - sm_ * st_ / n, vm = smm_ - sm_ * sm_ / n, vt = stt_ - st_ * st_ / n;
-  return vm > 0.0 && vt > 0.0 ? cov / std::sqrt(vm * vt) : 0.0;
-}
+double ContactFidelity::moment_correlation() const { return moment_.R(); }
 
 double ContactFidelity::force_error_rms_fraction() const {
   if (contact_n_ <= 1) return 1.0;

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "core/types.h"
+#include "scenario/correlation.h"
 
 namespace dlmsim::scenario {
 
@@ -48,7 +49,7 @@ class ContactFidelity {
   // Moment correlation sums and hand-force error energy over the steps with hand contact.
   long contact_n_ = 0;
   double contact_time_s_ = 0.0;
-  double sm_ = 0.0, st_ = 0.0, smm_ = 0.0, stt_ = 0.0, smt_ = 0.0;
+  Correlation moment_;
   double force_err2_ = 0.0, force2_ = 0.0;
   double peak_hand_force_n_ = 0.0, peak_true_moment_nm_ = 0.0;
   bool filters_primed_ = false;
