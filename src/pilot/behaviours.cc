@@ -4,6 +4,7 @@
 #include <cmath>
 #include <functional>
 #include <numbers>
+#include <set>
 
 #include "core/error.h"
 #include "core/schema.h"
@@ -169,9 +170,14 @@ Factory MakeFactory() {
     B::Declare(&k, b.get());
     if (params && !params.IsNull()) {
       if (!params.IsMap()) throw InputError(where + ": params: expected a mapping of parameters");
-      // Errors name the file and the parameter's own line.
+      // Errors name the file and the parameter's own line. yaml-cpp keeps both entries of a
+      // key given twice (in flow style too), so a repeat is caught here, not left to win.
+      std::set<std::string> seen;
       for (const auto& kv : params) {
         const std::string key = "params." + kv.first.Scalar();
+        if (!seen.insert(key).second) {
+          throw InputError(Where(file, kv.first) + ": parameter " + Quoted(kv.first.Scalar()) + " given twice");
+        }
         const SchemaField* f = k.Find(key);
         if (!f) {
           std::string known;

@@ -116,6 +116,13 @@ TEST_F(PilotFileTest, ParametersAreCheckedWithTheirLines) {
               HasSubstr(":4: unknown parameter 'tilt'"));
   EXPECT_THAT(Error("phases:\n  - behaviour: lean\n    params:\n      lean_rad: 3\n"),
               HasSubstr(":4: params.lean_rad"));
+  // A parameter given twice is an error in block and flow style alike (yaml-cpp keeps both).
+  EXPECT_THAT(Error("phases:\n  - behaviour: lean\n    params: {lean_rad: 0.1, lean_rad: 0.2}\n"),
+              HasSubstr(":3: parameter 'lean_rad' given twice"));
+  EXPECT_THAT(Error("phases:\n  - behaviour: lean\n    params:\n      lean_rad: 0.1\n      lean_rad: 0.2\n"),
+              HasSubstr(":5: parameter 'lean_rad' given twice"));
+  EXPECT_THAT(Error("phases:\n  - behaviour: hold\n    modes: {s: P, s: D}\n"),
+              HasSubstr(":3: modes.s: duplicate key"));
   EXPECT_THAT(Error("phases:\n  - behaviour: hold\n    modes: {s: X}\n"), HasSubstr("modes.s"));
   EXPECT_THAT(Error("phases:\n  - behaviour: hold\n    until: {forever: 1}\n"), HasSubstr("until.forever"));
   EXPECT_THAT(Error("settings:\n  reaction_delay_s: .nan\nphases:\n  - behaviour: hold\n"),
