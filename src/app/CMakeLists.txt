@@ -1,7 +1,5 @@
 add_library(dlmsim_app STATIC commands.cc)
 target_link_libraries(dlmsim_app PUBLIC dlmsim_sim dlmsim_batch nlohmann_json::nlohmann_json)
-target_compile_definitions(dlmsim_app PRIVATE DLMSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-  DLMSIM_VERSION="${PROJECT_VERSION}")
 
 add_executable(dlmsim main.cc)
 target_link_libraries(dlmsim PRIVATE dlmsim_app dlmsim_batch CLI11::CLI11)

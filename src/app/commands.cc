@@ -13,19 +13,13 @@
 #include "batch/plan.h"
 #include "control/cart_pole.h"
 #include "control/robot_controller.h"
+#include "core/build_info.h"
 #include "core/error.h"
 #include "core/output.h"
 #include "pilot/scripted.h"
 #include "pilot/trace.h"
 #include "scenario/scenario.h"
 #include "sim/simulation.h"
-
-#ifndef DLMSIM_SOURCE_DIR
-#define DLMSIM_SOURCE_DIR "."
-#endif
-#ifndef DLMSIM_VERSION
-#define DLMSIM_VERSION "0.0.0"
-#endif
 
 namespace dlmsim::app {
 namespace {
@@ -81,7 +75,7 @@ void PrintTable(const std::string& name, const sim::RunResult& r, const std::str
 }  // namespace
 
 // The default run is the paper's headline task: box slotting, destination 1, the 10.5 kg box.
-std::string DefaultScenarioPath() { return std::string(DLMSIM_SOURCE_DIR) + "/scenarios/box_slot_d1_10.5kg.yaml"; }
+std::string DefaultScenarioPath() { return ThisBuild().source_dir + "/scenarios/box_slot_d1_10.5kg.yaml"; }
 
 int RunCommand(const RunOptions& o) {
   const auto wall_start = std::chrono::steady_clock::now();
@@ -94,7 +88,7 @@ int RunCommand(const RunOptions& o) {
   const scenario::Scenario s = scenario::LoadScenario(path, overrides);
   const std::string name = scenario::ScenarioName(s);
   const std::string out_dir =
-      o.out_dir.empty() ? std::string(DLMSIM_SOURCE_DIR) + "/results/" + name + "-" + UtcStamp() : o.out_dir;
+      o.out_dir.empty() ? ThisBuild().source_dir + "/results/" + name + "-" + UtcStamp() : o.out_dir;
   EnsureWritableDir(out_dir);  // before the simulation starts: fail fast on a bad output
 
   const sim::Paths paths = sim::DefaultPaths();
@@ -157,7 +151,7 @@ int RunCommand(const RunOptions& o) {
   j["seed"] = s.seed;
   j["overrides"] = overrides;
   j["pilot"] = s.pilot;
-  j["versions"] = {{"dlmsim", DLMSIM_VERSION}, {"mujoco", mj_versionString()}};
+  j["versions"] = {{"dlmsim", ThisBuild().version}, {"mujoco", mj_versionString()}};
   j["model_hash"] = ModelHash({paths.model_dir + "/satyrr.xml", paths.model_dir + "/scene_" + s.scene + ".xml",
                                paths.model_dir + "/hmi.xml", paths.urdf});
 

@@ -18,22 +18,10 @@
 
 #include "batch/batch_command.h"
 #include "batch/results.h"
+#include "core/build_info.h"
 #include "core/error.h"
 #include "core/output.h"
 #include "scenario/scenario.h"
-
-#ifndef DLMSIM_SOURCE_DIR
-#define DLMSIM_SOURCE_DIR "."
-#endif
-#ifndef DLMSIM_VERSION
-#define DLMSIM_VERSION "0.0.0"
-#endif
-#ifndef DLMSIM_BUILD_TYPE
-#define DLMSIM_BUILD_TYPE ""
-#endif
-#ifndef DLMSIM_CXX_FLAGS
-#define DLMSIM_CXX_FLAGS ""
-#endif
 
 namespace dlmsim::batch {
 namespace {
@@ -175,7 +163,7 @@ Tolerance DefaultTolerance(const std::string& name, const std::string& unit) {
 
 Json BuildInfo(const std::string& source_commit) {
   Json j;
-  j["dlmsim"] = DLMSIM_VERSION;
+  j["dlmsim"] = ThisBuild().version;
   j["mujoco"] = mj_versionString();
 #if defined(__clang__)
   j["compiler"] = std::string("clang ") + __clang_version__;
@@ -184,8 +172,8 @@ Json BuildInfo(const std::string& source_commit) {
 #else
   j["compiler"] = "unknown";
 #endif
-  j["build_type"] = DLMSIM_BUILD_TYPE;
-  j["cxx_flags"] = DLMSIM_CXX_FLAGS;
+  j["build_type"] = ThisBuild().build_type;
+  j["cxx_flags"] = ThisBuild().cxx_flags;
 #if defined(__SANITIZE_ADDRESS__)
   j["sanitize"] = true;
 #elif defined(__has_feature)
@@ -519,7 +507,7 @@ int BaselineCommand(const BaselineOptions& o) {
     const fs::path parent = fs::path(o.out).parent_path();
     EnsureWritableDir(parent.empty() ? "." : parent.string());
   }
-  const std::string dir = o.scenario_dir.empty() ? std::string(DLMSIM_SOURCE_DIR) + "/scenarios" : o.scenario_dir;
+  const std::string dir = o.scenario_dir.empty() ? ThisBuild().source_dir + "/scenarios" : o.scenario_dir;
   const std::vector<std::string> files = DiscoverCatalogue(dir);
 
   std::string work = (fs::temp_directory_path() / "dlmsim-baseline-XXXXXX").string();

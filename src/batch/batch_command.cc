@@ -14,12 +14,9 @@
 #include "batch/progress.h"
 #include "batch/results.h"
 #include "batch/runner.h"
+#include "core/build_info.h"
 #include "core/error.h"
 #include "core/output.h"
-
-#ifndef DLMSIM_SOURCE_DIR
-#define DLMSIM_SOURCE_DIR "."
-#endif
 
 namespace dlmsim::batch {
 namespace {
@@ -132,7 +129,7 @@ int BatchCommand(const BatchOptions& o) {
     return kExitPass;
   }
   const std::string out_dir =
-      o.out_dir.empty() ? std::string(DLMSIM_SOURCE_DIR) + "/results/batch-" + plan.name + "-" + UtcStamp() : o.out_dir;
+      o.out_dir.empty() ? ThisBuild().source_dir + "/results/batch-" + plan.name + "-" + UtcStamp() : o.out_dir;
   EnsureWritableDir(out_dir);
   if (!o.junit.empty()) {
     std::error_code ec;

@@ -9,5 +9,3 @@ target_include_directories(dlmsim_render PUBLIC ${OSMESA_INCLUDE_DIR})
 # MuJoCo loads GL entry points at run time and finds OSMesaGetProcAddress in the process.
 target_link_libraries(dlmsim_render PUBLIC dlmsim_sim dlmsim_hmi dlmsim_plant dlmsim_core ${OSMESA_LIBRARY}
   Threads::Threads)
-target_compile_definitions(dlmsim_render PRIVATE DLMSIM_MODEL_DIR="${DLMSIM_MODEL_DIR}"
-  DLMSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -12,18 +12,12 @@
 #include <cstring>
 #include <filesystem>
 
+#include "core/build_info.h"
 #include "core/error.h"
 #include "core/output.h"
 #include "render/subprocess.h"
 #include "scenario/scenario.h"
 #include "sim/state_log.h"
-
-#ifndef DLMSIM_MODEL_DIR
-#define DLMSIM_MODEL_DIR "models"
-#endif
-#ifndef DLMSIM_SOURCE_DIR
-#define DLMSIM_SOURCE_DIR "."
-#endif
 
 namespace dlmsim::render {
 namespace {
@@ -42,7 +36,7 @@ bool ParseSide(const std::string& s, int* out) {
 
 }  // namespace
 
-std::string DefaultModelDir() { return DLMSIM_MODEL_DIR; }
+std::string DefaultModelDir() { return ThisBuild().model_dir; }
 
 std::string DescribeVideo(const VideoOptions& o, const VideoStats& s) {
   char line[512];
@@ -54,7 +48,7 @@ std::string DescribeVideo(const VideoOptions& o, const VideoStats& s) {
 
 std::string DefaultRunDir(const std::string& scenario_path, const std::vector<std::string>& overrides) {
   const scenario::Scenario s = scenario::LoadScenario(scenario_path, overrides);
-  return std::string(DLMSIM_SOURCE_DIR) + "/results/" + scenario::ScenarioName(s) + "-" + UtcStamp();
+  return ThisBuild().source_dir + "/results/" + scenario::ScenarioName(s) + "-" + UtcStamp();
 }
 
 void ParseSize(const std::string& text, int* width, int* height) {
@@ -192,7 +186,7 @@ VideoStats RenderVideo(const VideoOptions& o) {
 }
 
 void RunPlots(const std::string& run_dir) {
-  const std::string script = std::string(DLMSIM_SOURCE_DIR) + "/tools/plot";
+  const std::string script = ThisBuild().source_dir + "/tools/plot";
   const int status = RunToCompletion({kPython, script, run_dir});
   if (status != 0) {
     throw RuntimeError("tools/plot failed on " + run_dir + " (exit status " + std::to_string(status) + ")");

@@ -3,14 +3,8 @@
 #include <cmath>
 #include <cstdio>
 
+#include "core/build_info.h"
 #include "core/error.h"
-
-#ifndef DLMSIM_MODEL_DIR
-#define DLMSIM_MODEL_DIR "models"
-#endif
-#ifndef DLMSIM_URDF_PATH
-#define DLMSIM_URDF_PATH "models/satyrr.urdf"
-#endif
 
 namespace dlmsim::sim {
 namespace {
@@ -33,7 +27,7 @@ plant::ModelPtr LoadScene(const scenario::Scenario& s, const Paths& p) {
 
 }  // namespace
 
-Paths DefaultPaths() { return Paths{DLMSIM_MODEL_DIR, DLMSIM_URDF_PATH}; }
+Paths DefaultPaths() { return Paths{ThisBuild().model_dir, ThisBuild().urdf_path}; }
 
 const std::vector<std::string>& Log::Columns() {
   static const std::vector<std::string> kColumns = {
