@@ -179,12 +179,7 @@ void PushBox::Declare(Schema* k, PushBox* b) {
   k->Number("params.final_speed_m_s", &b->final_speed_m_s_, 0.0, 1.0);
   k->Number("params.slow_within_m", &b->slow_within_m_, 0.0, 5.0);
   k->Number("params.lookahead_m", &b->lookahead_m_, 0.1, 5.0);
-  k->Number("params.lean_ff_rad", &b->lean_ff_rad_, -0.3, 0.3);
-  k->Number("params.k_lean", &b->k_lean_, 0.0, 5.0);
-  k->Number("params.ki_lean", &b->ki_lean_, 0.0, 5.0);
-  k->Number("params.ramp_rad_s", &b->ramp_rad_s_, 0.0, 1.0);
-  k->Number("params.max_lean_rad", &b->max_lean_rad_, 0.0, 0.4);
-  k->Number("params.adapt_per_s", &b->adapt_per_s_, 0.0, 10.0);
+  b->lean_.Declare(k);
   k->Number("params.steer_gain", &b->steer_gain_, -1.0, 5.0);
   k->Number("params.max_steer_rad", &b->max_steer_rad_, 0.0, 1.0);
   k->Number("params.k_y", &b->k_y_, 0.1, 10.0);
@@ -198,8 +193,7 @@ void PushBox::Declare(Schema* k, PushBox* b) {
 
 void PushBox::Start(const Observation& o) {
   yaw_cmd_ = o.self.phi_h_rad;
-  integral_rad_ = lean_ff_rad_;
-  bias_rad_ = 0.0;
+  lean_.Start();
   yaw_bias_rad_ = 0.0;
   last_t_ = o.time_s;
   shift_m_ = 0.0;
@@ -228,18 +222,9 @@ void PushBox::Act(const Observation& o, double, Intent* in) {
   const double v_want = to_go < slow_within_m_ ? final_speed_m_s_ + (speed_m_s_ - final_speed_m_s_) * to_go /
                                                                         std::max(1e-6, slow_within_m_)
                                                : speed_m_s_;
-  // The pilot does not know the box's mass or friction: while the box is stuck it leans in
-  // slowly (ramp_rad_s) until it gives, and once it slides a PI loop on its speed holds the
-  // lean near what keeps it going. So a light box is not shoved and a heavy one still goes.
-  const double v_err = v_want - o.box_speed_m_s;
-  const double base_rate = o.box_speed_m_s < kStuckSpeedMS ? ramp_rad_s_ : ki_lean_ * v_err;
-  integral_rad_ = std::clamp(integral_rad_ + base_rate * dt, -max_lean_rad_, max_lean_rad_);
-  const double lean = std::clamp(integral_rad_ + k_lean_ * v_err, -max_lean_rad_, max_lean_rad_);
-  // Holding a lean against the haptic push: the posture target adapts (as in `lean`).
-  bias_rad_ = std::clamp(bias_rad_ + adapt_per_s_ * (lean - o.self.theta_h_rad) * dt, -0.3, 0.3);
-  in->lean_rad = lean + bias_rad_;
+  lean_.Act(o, v_want, dt, in);
   // Likewise the torso: the moment feedback turns it, and the pilot holds the yaw it means.
-  yaw_bias_rad_ = std::clamp(yaw_bias_rad_ + adapt_per_s_ * (yaw - o.self.phi_h_rad) * dt, -0.3, 0.3);
+  yaw_bias_rad_ = std::clamp(yaw_bias_rad_ + lean_.adapt_per_s * (yaw - o.self.phi_h_rad) * dt, -0.3, 0.3);
   in->yaw_rad = std::clamp(yaw + yaw_bias_rad_, -kYawLimit, kYawLimit);
   // r-adjustment: the contact point right of the face's centre turns the box left
   // (counter-clockwise). The pilot watches where its hands are on the face and moves them

@@ -61,26 +61,6 @@ class LineUp final : public Behaviour {
   Stage stage_ = Stage::kGoto;
 };
 
-// Pushes the box into the slot in π_s(D): a speed loop on the box's speed sets the lean
-// (DCM) target; π_y(P) steers the robot's heading onto the pure-pursuit path heading with
-// over-steer on the box's heading error; the hands shift sideways to turn the box (r).
-class PushBox final : public Behaviour {
- public:
-  static void Declare(Schema* k, PushBox* b);
-  void Start(const Observation& o) override;
-  void Act(const Observation& o, double t, Intent* in) override;
-
- private:
-  PushPosture posture_;
-  double speed_m_s_ = 0.15, final_speed_m_s_ = 0.06, slow_within_m_ = 0.6, lookahead_m_ = 0.8;
-  double lean_ff_rad_ = 0.04, k_lean_ = 0.1, ki_lean_ = 0.1, ramp_rad_s_ = 0.03, max_lean_rad_ = 0.16,
-         adapt_per_s_ = 1.0;
-  double steer_gain_ = 0.0, max_steer_rad_ = 0.3, k_y_ = 1.5, yaw_gain_per_s_ = 1.5, steer_lead_ = 0.5;
-  double shift_gain_m_per_rad_ = 0.15, shift_damping_m_s_per_rad_ = 0.3, max_shift_m_ = 0.04, lift_m_ = 0.0;
-  double yaw_cmd_ = 0.0, integral_rad_ = 0.0, bias_rad_ = 0.0, last_t_ = 0.0;
-  double shift_m_ = 0.0, hand_half_span_m_ = 0.1, yaw_bias_rad_ = 0.0;
-};
-
 // The lean a pusher holds, found by feel: the pilot does not know the box's mass or
 // friction, so while the box is stuck it leans in slowly (ramp) until it gives, and once it
 // slides a PI loop on the box's speed keeps it going without shoving a light box away.
@@ -98,6 +78,25 @@ struct PushLean {
 
  private:
   double integral_rad_ = 0.0, bias_rad_ = 0.0;
+};
+
+// Pushes the box into the slot in π_s(D): a speed loop on the box's speed sets the lean
+// (DCM) target; π_y(P) steers the robot's heading onto the pure-pursuit path heading with
+// over-steer on the box's heading error; the hands shift sideways to turn the box (r).
+class PushBox final : public Behaviour {
+ public:
+  static void Declare(Schema* k, PushBox* b);
+  void Start(const Observation& o) override;
+  void Act(const Observation& o, double t, Intent* in) override;
+
+ private:
+  PushPosture posture_;
+  double speed_m_s_ = 0.15, final_speed_m_s_ = 0.06, slow_within_m_ = 0.6, lookahead_m_ = 0.8;
+  PushLean lean_;
+  double steer_gain_ = 0.0, max_steer_rad_ = 0.3, k_y_ = 1.5, yaw_gain_per_s_ = 1.5, steer_lead_ = 0.5;
+  double shift_gain_m_per_rad_ = 0.15, shift_damping_m_s_per_rad_ = 0.3, max_shift_m_ = 0.04, lift_m_ = 0.0;
+  double yaw_cmd_ = 0.0, last_t_ = 0.0;
+  double shift_m_ = 0.0, hand_half_span_m_ = 0.1, yaw_bias_rad_ = 0.0;
 };
 
 // One push stroke of the slotting pilot (paper §V-A, Fig. 5): in π_s(D) the robot pushes
