@@ -2,11 +2,14 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "core/error.h"
 
 namespace dlmsim::plant {
 namespace {
+
+constexpr double kSpeedTaper = 0.2;  // share of a driver's speed limit over which drive torque fades
 
 int Require(const mjModel* m, mjtObj type, const std::string& name, const char* what, const std::string& source) {
   const int id = mj_name2id(m, type, name.c_str());
@@ -45,6 +48,11 @@ RobotIndex ResolveRobot(const mjModel* m, const std::string& source) {
     ix.wheel_vel[w] = SensorAdr(m, j + "_vel", source);
     ix.wheel_torque[w] = SensorAdr(m, j + "_torque", source);
     ix.wheel_limit_nm[w] = m->actuator_ctrlrange[2 * ix.wheel_act[w] + 1];
+    const int speed = mj_name2id(m, mjOBJ_NUMERIC, (j + "_max_speed").c_str());
+    ix.wheel_max_speed_rad_s[w] =
+        speed >= 0 && m->numeric_size[speed] >= 1 && m->numeric_data[m->numeric_adr[speed]] > 0.0
+            ? m->numeric_data[m->numeric_adr[speed]]
+            : std::numeric_limits<double>::infinity();
   }
   for (int a = 0; a < kArms; ++a) {
     for (int k = 0; k < kArmJoints; ++k) {
@@ -82,7 +90,14 @@ void Plant::Step(const Command& command) {
   for (int w = 0; w < 2; ++w) {
     const double lim = index_.wheel_limit_nm[w];
     const double tau = std::isfinite(command.wheel_torque_nm[w]) ? command.wheel_torque_nm[w] : 0.0;
-    applied_.wheel_torque_nm[w] = std::clamp(tau, -lim, lim);
+    // The driver's speed limit: torque that drives the wheel faster tapers to zero over the
+    // last kSpeedTaper of the limit (braking torque is never cut). A wheel off the ground
+    // then runs at its limit, as a real one does, instead of winding up without bound.
+    const double speed = d->qvel[index_.wheel_qvel[w]];
+    const double max_speed = index_.wheel_max_speed_rad_s[w];
+    const double drive =
+        tau * speed > 0.0 ? std::clamp((max_speed - std::abs(speed)) / (kSpeedTaper * max_speed), 0.0, 1.0) : 1.0;
+    applied_.wheel_torque_nm[w] = std::clamp(drive * tau, -lim, lim);
     d->ctrl[index_.wheel_act[w]] = applied_.wheel_torque_nm[w];
   }
   for (int a = 0; a < kArms; ++a) {

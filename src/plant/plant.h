@@ -44,6 +44,8 @@ struct RobotIndex {
   std::array<std::array<int, kArmJoints>, kArms> arm_pos{}, arm_vel{}, arm_torque{};
   std::array<std::array<int, kTouchAxes>, kArms> touch{};
   std::array<double, 2> wheel_limit_nm{};
+  // The wheel drivers' speed limits (rad/s; infinite when the model gives none).
+  std::array<double, 2> wheel_max_speed_rad_s{};
   std::array<std::array<double, kArmJoints>, kArms> arm_limit_nm{};
   std::array<int, kArms> hand_body{};
   std::array<int, kArms> latch_eq{-1, -1};  // the hands' grip constraints, where a scene has them

@@ -49,6 +49,7 @@ struct Emitter {
   std::ostringstream body;
   std::vector<std::string> actuated;  // joint names with a motor, in tree order
   std::vector<double> effort;
+  std::vector<double> speed;  // rad/s; 0: the URDF gives none
 
   std::string Indent(int depth) { return std::string(2 * depth, ' '); }
 
@@ -178,6 +179,7 @@ struct Emitter {
         }
         actuated.push_back(joint.name);
         effort.push_back(joint.limits->effort);
+        speed.push_back(joint.limits->velocity);
         break;
       }
       default:
@@ -205,7 +207,7 @@ std::string UrdfToMjcf(const std::string& urdf_xml, const std::string& source_na
     if (!model->getJoint(w)) throw InputError(source_name + ": required wheel joint '" + w + "' is missing");
   }
 
-  Emitter e{*model, options, source_name, {}, {}, {}};
+  Emitter e{*model, options, source_name, {}, {}, {}, {}};
   e.body << "    <body name=\"" << root->name << "\" pos=\"0 0 " << Num(options.base_height_m) << "\">\n";
   e.body << "      <freejoint name=\"root\"/>\n";
   e.EmitLink(*root, 2);
@@ -231,6 +233,15 @@ std::string UrdfToMjcf(const std::string& urdf_xml, const std::string& source_na
         << "\" forcelimited=\"true\" forcerange=\"" << Num(-e.effort[i]) << " " << Num(e.effort[i]) << "\"/>\n";
   }
   out << "  </actuator>\n";
+  // The motor drivers' speed limits (URDF <limit velocity>, rad/s), which MJCF has no field
+  // for. The plant applies the wheels': it stops driving a wheel beyond its limit.
+  out << "  <custom>\n";
+  for (size_t i = 0; i < e.actuated.size(); ++i) {
+    if (e.speed[i] > 0.0) {
+      out << "    <numeric name=\"" << e.actuated[i] << "_max_speed\" data=\"" << Num(e.speed[i]) << "\"/>\n";
+    }
+  }
+  out << "  </custom>\n";
   out << "  <sensor>\n";
   out << "    <framequat name=\"imu_quat\" objtype=\"site\" objname=\"imu\"/>\n";
   out << "    <gyro name=\"imu_gyro\" site=\"imu\"/>\n";

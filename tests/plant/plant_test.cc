@@ -51,6 +51,29 @@ TEST(PlantTest, CommandsAreClampedToTheMotorLimits) {
   EXPECT_DOUBLE_EQ(p.applied().arm_torque_nm[1][3], 0.0);  // a NaN never reaches the motor
 }
 
+TEST(PlantTest, AWheelOffTheGroundRunsAtItsDriversSpeedLimit) {
+  // The robot dropped from 2 m: its wheels spin free for 0.3 s at full drive torque. An ideal
+  // torque source would wind them past 2000 rad/s (the runaway bound); the driver holds them
+  // at the URDF's <limit velocity> of 60 rad/s, and braking torque is never cut.
+  Plant p = MakePlant();
+  const auto& ri = p.index();
+  ASSERT_DOUBLE_EQ(ri.wheel_max_speed_rad_s[0], 60.0);
+  p.mutable_data()->qpos[ri.root_qpos + 2] += 2.0;
+  p.Forward();
+  Command c;
+  c.wheel_torque_nm = {7.0, -7.0};
+  for (int i = 0; i < 300; ++i) p.Step(c);
+  for (int w = 0; w < 2; ++w) {
+    const double speed = std::abs(p.data()->qvel[ri.wheel_qvel[w]]);
+    EXPECT_GT(speed, 0.8 * 60.0) << "wheel " << w;
+    EXPECT_LE(speed, 60.0 * 1.001) << "wheel " << w;
+  }
+  c.wheel_torque_nm = {-7.0, 7.0};
+  p.Step(c);
+  EXPECT_DOUBLE_EQ(p.applied().wheel_torque_nm[0], -7.0);
+  EXPECT_DOUBLE_EQ(p.applied().wheel_torque_nm[1], 7.0);
+}
+
 TEST(PlantTest, MeasuredMotorTorqueIsTheAppliedTorque) {
   Plant p = MakePlant();
   Command c;
