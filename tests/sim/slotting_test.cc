@@ -1,6 +1,9 @@
 // Box slotting (paper §V-A, Fig. 5): the closed-loop pilot generalises — the same pilot file
-// slots the box with the mass, friction, slot pose and robot start changed and with other
-// pilot seeds — and its mode use is the paper's: π_s(P) before contact, π_s(D) while pushing.
+// slots the box with the mass, friction, slot pose and robot start changed — and its mode use
+// is the paper's: π_s(P) before contact, π_s(D) while pushing. (Pilot seeds: the slotting
+// pilot has no variability of its own, so seeds alone change nothing; its success rate with
+// variability on is measured by scenarios/batches/slot_seeds.yaml, not asserted here.)
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -58,16 +61,18 @@ INSTANTIATE_TEST_SUITE_P(
                               {"world.box.mass_kg=9", "world.slot.pose=[2.9,-0.8,-45]"}}),
     [](const ::testing::TestParamInfo<Variant>& i) { return std::string(i.param.name); });
 
-// Ten pilot seeds (sway, motor noise) on the heaviest box at destination 1.
-class SlotSeedTest : public ::testing::TestWithParam<int> {};
-
-TEST_P(SlotSeedTest, BoxEndsSeatedInTheBay) {
-  const RunResult r = RunScenario("box_slot_d1_10.5kg", {"seed=" + std::to_string(GetParam())});
-  EXPECT_FALSE(r.error) << r.error_reason;
-  EXPECT_EQ(r.verdict.verdict, "pass") << Failing(r);
+// The seed sweep (scenarios/batches/slot_seeds.yaml) is not ten copies of one run: with its
+// variability on, two seeds give two different runs, and one seed twice gives the same run.
+TEST(SlotSeedSweepTest, VariabilityMakesSeedsDiffer) {
+  auto path = [](int seed) {
+    const RunResult r = RunScenario("box_slot_d1_10.5kg", {"duration_s=30", "seed=" + std::to_string(seed),
+                                                           "operator.motor_noise_rad=0.002", "operator.sway_rad=0.01"});
+    return Metric(r, "robot_path_m");
+  };
+  const double a = path(1), b = path(2), a2 = path(1);
+  EXPECT_GT(std::abs(a - b), 1e-4);
+  EXPECT_EQ(a, a2);
 }
-
-INSTANTIATE_TEST_SUITE_P(Seeds, SlotSeedTest, ::testing::Range(1, 11));
 
 // Paper Fig. 5B: the pilot uses π_s(P) to line up before contact and π_s(D) while pushing;
 // switching between them many times over the run (one stroke at a time).
