@@ -46,7 +46,7 @@
       <geom name="wall_geom" class="world" type="box" size="0.05 1.0 0.5" pos="0.05 0 0.5" rgba="0.55 0.55 0.6 1"/>
     </body>
     <body name="obstacle" pos="0 -20 0">
-      <geom name="obstacle_geom" class="world" type="box" size="0.04 0.04 0.06" pos="0 0 0.06" rgba="0.4 0.4 0.4 1"/>
+      <geom name="obstacle_geom" class="world" type="capsule" fromto="0 -0.03 0.19 0 0.03 0.19" size="0.05" rgba="0.4 0.4 0.4 1"/>
     </body>
   </worldbody>
 </mujoco>

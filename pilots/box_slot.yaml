@@ -4,6 +4,27 @@
 # the box has gone a stroke or turned far enough, ease off in D, back away in P, and plan the
 # next stroke from what it sees: the box, the slot, and a point on the slot's axis 0.5 m
 # before the bay. Done when the box looks seated (1.2 cm, 0.05 rad) and has stopped.
+#
+# A stuck box (paper Fig. 7), handled from what the pilot sees (box, slot, its hands) and feels
+# (its own lean, the haptic contact moment):
+#  - jam: pushing in π_s(D) the box has not moved for 2 s while the pilot leans 0.015 rad
+#    more than the most it has ever leant while this box slid (push_stroke jam_margin_rad),
+#    and the box is not yet near the bay (a jam there, at the mouth or the backrest, only
+#    ends the stroke);
+#  - probe: leaning gently (0.06 rad) it reaches the right hand 12 cm further into the face,
+#    then the left. If the box stays still and the felt contact moment exceeds 1 N·m, that
+#    hand bears the load: the box is held on that side. If the box moves the probe stops.
+#    Without moment feedback (feedback.moment_gain: 0) the probe feels nothing and the pilot
+#    falls back on its visual retry loop (release, back off, line up, push again);
+#  - dislodge, once it knows which corner is held: back off, go round to the box's side on
+#    the held side, nudge the box ~12 cm sideways away from the obstacle (π_s(D), hands
+#    centred on the side face), back away, line up behind it again and carry on slotting.
+#    The paper's operator lifted the box; here the hands' friction (0.3) caps the lift at
+#    ≈ 10 N, which cannot free a corner caught on a fixed obstacle (docs/stuck_box_notes.md),
+#    so the informed strategy is the sideways nudge.
+# Without a jam the stuck-box phases never run; the jam's only other effect is that a jam near
+# the bay ends the stroke sooner (in box_slot_d2_5kg: seated at the same 131.6 s, peak pitch
+# 0.23 rad instead of 0.32; the other five box_slot logs are bit-identical).
 name: box_slot
 settings: {reaction_delay_s: 0.15, balance: {pitch_omega_n: 6}}
 phases:
@@ -21,10 +42,110 @@ phases:
              ki_lean: 0.3, lift_m: 0.08, lean_ff_rad: 0.03, max_lean_rad: 0.15, min_lean_rad: 0.0,
              stroke_m: 0.6, turn_stroke_m: 0.15, turn_tol_rad: 0.03, max_drift_m: 0.04, max_rel_rad: 0.1,
              steer_lead: 0.0, yaw_gain_per_s: 0.0, centre_rate_per_s: 1.0, max_shift_m: 0.04,
-             lookahead_m: 1.5, pre_slot_m: 0.5, min_ahead_m: 0.3}
+             lookahead_m: 1.5, pre_slot_m: 0.5, min_ahead_m: 0.3, jam_margin_rad: 0.015, jam_s: 2}
     branches:
       - {when: {box_seated_m: 0.012, box_seated_yaw_rad: 0.05, box_still_s: 0.5}, next: done}
+      - {when: {behaviour_jammed: true, box_off_seat_m: 0.5}, next: probe_right}
+      - {when: {behaviour_jammed: true}, next: release}
     until: {behaviour_done: true}
+    next: release
+  - name: probe_right
+    behaviour: probe_push
+    modes: {s: D}
+    params: {hand_spread_m: -0.09, hand_down_m: 0.55, hand: right, reach_m: 0.12, ramp_s: 1.0, lean_rad: 0.06}
+    branches:
+      - {when: {moment_above_nm: 1.0, box_still_s: 1.0}, next: held_right_ease}
+      - {when: {box_moved_m: 0.02}, next: release}
+    until: {elapsed_s: 3}
+  - name: probe_left
+    behaviour: probe_push
+    modes: {s: D}
+    params: {hand_spread_m: -0.09, hand_down_m: 0.55, hand: left, reach_m: 0.12, ramp_s: 1.0, lean_rad: 0.06}
+    branches:
+      - {when: {moment_above_nm: 1.0, box_still_s: 1.0}, next: held_left_ease}
+      - {when: {box_moved_m: 0.02}, next: release}
+    until: {elapsed_s: 3}
+    next: release
+  - name: held_right_ease
+    behaviour: back_off
+    modes: {s: D}
+    params: {ease_s: 0.6, retract_s: 0.5, retract: 0.9, speed_m_s: 0.0, hand_spread_m: -0.09, hand_down_m: 0.55}
+    until: {elapsed_s: 1.1}
+  - name: held_right_back
+    behaviour: back_off
+    modes: {s: P}
+    params: {hand_spread_m: -0.09, hand_down_m: 0.55}
+    until: {box_gap_above_m: 0.45, timeout_s: 10}
+  - name: held_right_line_up
+    behaviour: line_up
+    modes: {s: P, y: P, a: P}
+    params: {hand_spread_m: -0.09, hand_down_m: 0.55, face: right, standoff_m: 0.5, turn_tol_rad: 0.03, steer_lead: 0.3, yaw_gain_per_s: 1.0,
+             tol_m: 0.02, align_tol_rad: 0.1, done_gap_m: 0.03, mind_reach: true}
+    until: {behaviour_done: true, timeout_s: 40}
+  - name: held_right_nudge
+    behaviour: nudge
+    modes: {s: D}
+    params: {hand_spread_m: -0.09, hand_down_m: 0.55, face: right, speed_m_s: 0.05, moved_m: 0.12, stuck_s: 4,
+             ramp_rad_s: 0.004, k_lean: 0.6, ki_lean: 0.3, lean_ff_rad: 0.03, max_lean_rad: 0.15, min_lean_rad: 0.0}
+    until: {behaviour_done: true}
+  - name: held_right_release
+    behaviour: back_off
+    modes: {s: D}
+    params: {ease_s: 0.6, retract_s: 0.5, retract: 0.9, speed_m_s: 0.0, hand_spread_m: -0.09, hand_down_m: 0.55}
+    until: {elapsed_s: 1.1}
+  - name: held_right_away
+    behaviour: back_off
+    modes: {s: P}
+    params: {hand_spread_m: -0.09, hand_down_m: 0.55}
+    until: {elapsed_s: 3}
+  - name: held_right_return
+    behaviour: line_up
+    modes: {s: P, y: P, a: P}
+    params: {hand_spread_m: -0.09, hand_down_m: 0.55, max_offset_m: 0.05, offset_gain_m_per_rad: 0.5,
+             turn_tol_rad: 0.03, lookahead_m: 1.5, steer_lead: 0.3, yaw_gain_per_s: 1.0, tol_m: 0.02,
+             align_tol_rad: 0.02, pre_slot_m: 0.5, min_ahead_m: 0.3, done_gap_m: 0.03, mind_reach: true}
+    until: {behaviour_done: true, timeout_s: 40}
+    next: push
+  - name: held_left_ease
+    behaviour: back_off
+    modes: {s: D}
+    params: {ease_s: 0.6, retract_s: 0.5, retract: 0.9, speed_m_s: 0.0, hand_spread_m: -0.09, hand_down_m: 0.55}
+    until: {elapsed_s: 1.1}
+  - name: held_left_back
+    behaviour: back_off
+    modes: {s: P}
+    params: {hand_spread_m: -0.09, hand_down_m: 0.55}
+    until: {box_gap_above_m: 0.45, timeout_s: 10}
+  - name: held_left_line_up
+    behaviour: line_up
+    modes: {s: P, y: P, a: P}
+    params: {hand_spread_m: -0.09, hand_down_m: 0.55, face: left, standoff_m: 0.5, turn_tol_rad: 0.03, steer_lead: 0.3, yaw_gain_per_s: 1.0,
+             tol_m: 0.02, align_tol_rad: 0.1, done_gap_m: 0.03, mind_reach: true}
+    until: {behaviour_done: true, timeout_s: 40}
+  - name: held_left_nudge
+    behaviour: nudge
+    modes: {s: D}
+    params: {hand_spread_m: -0.09, hand_down_m: 0.55, face: left, speed_m_s: 0.05, moved_m: 0.12, stuck_s: 4,
+             ramp_rad_s: 0.004, k_lean: 0.6, ki_lean: 0.3, lean_ff_rad: 0.03, max_lean_rad: 0.15, min_lean_rad: 0.0}
+    until: {behaviour_done: true}
+  - name: held_left_release
+    behaviour: back_off
+    modes: {s: D}
+    params: {ease_s: 0.6, retract_s: 0.5, retract: 0.9, speed_m_s: 0.0, hand_spread_m: -0.09, hand_down_m: 0.55}
+    until: {elapsed_s: 1.1}
+  - name: held_left_away
+    behaviour: back_off
+    modes: {s: P}
+    params: {hand_spread_m: -0.09, hand_down_m: 0.55}
+    until: {elapsed_s: 3}
+  - name: held_left_return
+    behaviour: line_up
+    modes: {s: P, y: P, a: P}
+    params: {hand_spread_m: -0.09, hand_down_m: 0.55, max_offset_m: 0.05, offset_gain_m_per_rad: 0.5,
+             turn_tol_rad: 0.03, lookahead_m: 1.5, steer_lead: 0.3, yaw_gain_per_s: 1.0, tol_m: 0.02,
+             align_tol_rad: 0.02, pre_slot_m: 0.5, min_ahead_m: 0.3, done_gap_m: 0.03, mind_reach: true}
+    until: {behaviour_done: true, timeout_s: 40}
+    next: push
   - name: release
     behaviour: back_off
     modes: {s: D}
@@ -34,7 +155,7 @@ phases:
     behaviour: back_off
     modes: {s: P}
     params: {hand_spread_m: -0.09, hand_down_m: 0.55}
-    until: {box_gap_above_m: 0.3}
+    until: {box_gap_above_m: 0.3, timeout_s: 10}
     next: approach
   - name: done
     behaviour: back_off

@@ -48,12 +48,13 @@ void PushPosture::Declare(Schema* k) {
   k->Number("params.hand_spread_m", &spread_m, -0.2, 0.2);
 }
 
-void PushPosture::Apply(double shift_m, double lift_m, double weight, Intent* in) const {
+void PushPosture::Apply(double shift_m, double lift_m, double weight, Intent* in,
+                        const std::array<double, kArms>& reach_m) const {
   const HumanArm arm;
   for (int side = 0; side < kArms; ++side) {
     // Shifting both hands left moves the left hand outward and the right hand inward.
     const double outward = spread_m + (side == 0 ? shift_m : -shift_m);
-    const HandTarget t{weight * forward_m, weight * outward, down_m - weight * lift_m};
+    const HandTarget t{weight * (forward_m + reach_m[side]), weight * outward, down_m - weight * lift_m};
     const auto q = ArmAnglesFor(arm, side, weight > 0.0 ? t : HandTarget{});
     for (int j = 0; j < kArmJoints; ++j) in->arm_q_rad[side][j] = q[j];
   }
@@ -116,6 +117,10 @@ void LineUp::Declare(Schema* k, LineUp* b) {
   k->Number("params.tol_m", &b->tol_m_, 0.001, 0.2);
   k->Number("params.align_tol_rad", &b->align_tol_rad_, 0.001, 0.2);
   k->Number("params.arms_in", &b->arms_in_, 0.0, 1.0);
+  k->Enum("params.face", &b->face_name_, {"back", "right", "left"});
+  k->Number("params.done_gap_m", &b->done_gap_m_, -0.1, 0.3);
+  k->Enum("params.done_at", &b->done_at_, {"touch", "stance"});
+  k->Bool("params.mind_reach", &b->mind_reach_);
 }
 
 void LineUp::Start(const Observation& o) {
@@ -123,23 +128,27 @@ void LineUp::Start(const Observation& o) {
   last_t_ = o.time_s;
   stage_ = Stage::kGoto;
   creep_start_s_ = -1.0;
-  const double h = BoxPushHeading(o);
+  done_ = false;
+  face_ = BoxFaceNamed(face_name_);
+  const double h = FaceHeading(o, face_);
   const double turn = WrapAngle(PathHeading(o, lookahead_m_, pre_slot_m_, min_ahead_m_) - h);
   offset_m_ =
       std::abs(turn) <= turn_tol_rad_ ? 0.0 : std::clamp(-offset_gain_m_per_rad_ * turn, -max_offset_m_, max_offset_m_);
+  if (face_ != BoxFace::kBack) offset_m_ = 0.0;  // a side nudge goes through the centre
   // Already on the stance line (only the distance to the face is off): no need to turn
   // away and back, square up and creep in.
   const double lateral = -std::sin(h) * (o.robot.x_m - o.box.x_m) + std::cos(h) * (o.robot.y_m - o.box.y_m);
   if (std::abs(lateral - offset_m_) < tol_m_) stage_ = Stage::kAlign;
+  done_ = stage_ == Stage::kAlign && done_at_ == "stance";
 }
 
 void LineUp::Act(const Observation& o, double, Intent* in) {
   const double dt = StepDt(o.time_s, &last_t_);
-  const double h = BoxPushHeading(o);
+  const double h = FaceHeading(o, face_);
   const double nx = std::cos(h), ny = std::sin(h);
   // Stance: the robot's centre standoff behind the face, offset_m_ left of its centre line
   // (the hands' midpoint then lands offset_m_ from the face's centre).
-  const double back = o.box_half_x_m + standoff_m_;
+  const double back = FaceDepth(o, face_) + standoff_m_;
   const double sx = o.box.x_m - back * nx - ny * offset_m_, sy = o.box.y_m - back * ny + nx * offset_m_;
   const double dx = sx - o.robot.x_m, dy = sy - o.robot.y_m;
   const double dist = std::hypot(dx, dy);
@@ -147,10 +156,19 @@ void LineUp::Act(const Observation& o, double, Intent* in) {
   if (stage_ == Stage::kGoto) {
     if (dist < tol_m_) {
       stage_ = Stage::kAlign;
+      done_ = done_ || done_at_ == "stance";
     } else {
       // Drive forward or back, whichever faces the stance point more nearly.
       const double toward = std::atan2(dy, dx);
-      const bool reverse = std::cos(WrapAngle(toward - o.robot.yaw_rad)) < 0.0;
+      bool reverse = std::cos(WrapAngle(toward - o.robot.yaw_rad)) < 0.0;
+      if (mind_reach_) {
+        // The heading with the torso square, and how far either way the torso can take it.
+        const double centre = o.robot.yaw_rad - k_y_ * o.self.phi_h_rad;
+        const double reach = k_y_ * kYawLimit - 0.1;
+        const bool fwd_ok = std::abs(WrapAngle(toward - centre)) < reach;
+        const bool rev_ok = std::abs(WrapAngle(toward + std::numbers::pi - centre)) < reach;
+        if (fwd_ok != rev_ok) reverse = rev_ok;
+      }
       want = reverse ? WrapAngle(toward + std::numbers::pi) : toward;
       const double err = WrapAngle(want - o.robot.yaw_rad);
       // Turn on the spot first; drive once roughly facing the point.
@@ -165,6 +183,7 @@ void LineUp::Act(const Observation& o, double, Intent* in) {
   if (stage_ == Stage::kCreep) {
     lean = creep_m_s_ / k_v_;
     if (creep_start_s_ < 0.0) creep_start_s_ = o.time_s;
+    done_ = done_ || FaceGap(o, face_) < done_gap_m_;
   }
   in->yaw_rad = SteerTorso(o, &yaw_cmd_, want, k_y_, steer_lead_, yaw_gain_per_s_, dt);
   in->lean_rad = std::clamp(lean, -0.1, 0.1);
@@ -295,9 +314,13 @@ void PushStroke::Declare(Schema* k, PushStroke* b) {
   k->Number("params.k_y", &b->k_y_, 0.1, 10.0);
   k->Number("params.yaw_gain_per_s", &b->yaw_gain_per_s_, 0.0, 50.0);
   k->Number("params.steer_lead", &b->steer_lead_, 0.0, 2.0);
+  k->Number("params.jam_margin_rad", &b->jam_margin_rad_, 0.0, 0.3);
+  k->Number("params.jam_s", &b->jam_s_, 0.0, 60.0);
 }
 
 void PushStroke::Start(const Observation& o) {
+  jammed_ = false;
+  start_s_ = o.time_s;
   lean_.Start();
   yaw_cmd_ = o.self.phi_h_rad;
   last_t_ = o.time_s;
@@ -368,6 +391,14 @@ void PushStroke::Act(const Observation& o, double, Intent* in) {
   // Jammed (against a wall's end, say): leaning as hard as the pilot will and the box has
   // not moved for stuck_s — back off and plan again rather than lean on until falling.
   if (o.box_speed_m_s >= kStuckSpeedMS || !lean_.at_max()) last_moving_s_ = o.time_s;
+  if (jam_margin_rad_ > 0.0) {
+    if (o.box_speed_m_s >= kStuckSpeedMS) {
+      sliding_lean_rad_ = std::max(sliding_lean_rad_, o.self.theta_h_rad);
+      last_sliding_s_ = o.time_s;
+    }
+    jammed_ = sliding_lean_rad_ >= 0.0 && o.time_s - std::max(last_sliding_s_, start_s_) >= jam_s_ &&
+              o.self.theta_h_rad > sliding_lean_rad_ + jam_margin_rad_;
+  }
   const bool stuck = stuck_s_ > 0.0 && o.time_s - last_moving_s_ > stuck_s_;
   // The robot tips further than any push needs (it leans on a box that will not give).
   const bool tipping = std::abs(o.robot_pitch_rad) > tip_rad_;
@@ -433,6 +464,65 @@ void LiftBox::Act(const Observation& o, double t, Intent* in) {
   in->lean_rad = lean_rad_ + bias_rad_;
   in->yaw_rad = yaw_cmd_;
   posture_.Apply(0.0, up * lift_m_, 1.0, in);
+}
+
+void ProbePush::Declare(Schema* k, ProbePush* b) {
+  b->posture_.Declare(k);
+  k->Enum("params.hand", &b->hand_, {"left", "right"});
+  k->Number("params.reach_m", &b->reach_m_, 0.0, 0.15);
+  k->Number("params.ramp_s", &b->ramp_s_, 0.0, 5.0);
+  k->Number("params.lean_rad", &b->lean_rad_, -0.3, 0.3);
+  k->Number("params.adapt_per_s", &b->adapt_per_s_, 0.0, 10.0);
+}
+
+void ProbePush::Start(const Observation& o) {
+  yaw_cmd_ = o.self.phi_h_rad;
+  bias_rad_ = 0.0;
+  last_t_ = o.time_s;
+}
+
+void ProbePush::Act(const Observation& o, double t, Intent* in) {
+  const double dt = StepDt(o.time_s, &last_t_);
+  bias_rad_ = std::clamp(bias_rad_ + adapt_per_s_ * (lean_rad_ - o.self.theta_h_rad) * dt, -0.3, 0.3);
+  in->lean_rad = lean_rad_ + bias_rad_;
+  in->yaw_rad = yaw_cmd_;
+  const double up = ramp_s_ > 0.0 ? std::min(1.0, t / ramp_s_) : 1.0;
+  std::array<double, kArms> reach{};
+  reach[hand_ == "left" ? 0 : 1] = up * reach_m_;
+  posture_.Apply(0.0, 0.0, 1.0, in, reach);
+}
+
+void Nudge::Declare(Schema* k, Nudge* b) {
+  b->posture_.Declare(k);
+  b->lean_.Declare(k);
+  k->Enum("params.face", &b->face_name_, {"back", "right", "left"});
+  k->Number("params.speed_m_s", &b->speed_m_s_, 0.0, 1.0);
+  k->Number("params.moved_m", &b->moved_m_, 0.0, 2.0);
+  k->Number("params.stuck_s", &b->stuck_s_, 0.0, 60.0);
+  k->Number("params.k_y", &b->k_y_, 0.1, 10.0);
+  k->Number("params.yaw_gain_per_s", &b->yaw_gain_per_s_, 0.0, 50.0);
+  k->Number("params.steer_lead", &b->steer_lead_, 0.0, 2.0);
+}
+
+void Nudge::Start(const Observation& o) {
+  lean_.Start();
+  face_ = BoxFaceNamed(face_name_);
+  yaw_cmd_ = o.self.phi_h_rad;
+  last_t_ = o.time_s;
+  last_moving_s_ = o.time_s;
+  box_x0_ = o.box.x_m;
+  box_y0_ = o.box.y_m;
+  done_ = false;
+}
+
+void Nudge::Act(const Observation& o, double, Intent* in) {
+  const double dt = StepDt(o.time_s, &last_t_);
+  in->yaw_rad = SteerTorso(o, &yaw_cmd_, FaceHeading(o, face_), k_y_, steer_lead_, yaw_gain_per_s_, dt);
+  lean_.Act(o, speed_m_s_, dt, in);
+  posture_.Apply(0.0, 0.0, 1.0, in);
+  if (o.box_speed_m_s >= kStuckSpeedMS || !lean_.at_max()) last_moving_s_ = o.time_s;
+  const bool stuck = stuck_s_ > 0.0 && o.time_s - last_moving_s_ > stuck_s_;
+  done_ = done_ || stuck || std::hypot(o.box.x_m - box_x0_, o.box.y_m - box_y0_) >= moved_m_;
 }
 
 }  // namespace dlmsim::pilot

@@ -5,20 +5,25 @@
 #ifndef DLMSIM_PILOT_BOX_BEHAVIOURS_H_
 #define DLMSIM_PILOT_BOX_BEHAVIOURS_H_
 
+#include <string>
+
 #include "core/schema.h"
 #include "pilot/arm_pose.h"
+#include "pilot/box_plan.h"
 #include "pilot/scripted.h"
 
 namespace dlmsim::pilot {
 
 // The arm posture for pushing: both hands forward and down (operator's metres), shifted
-// sideways together by shift_m (left positive) and raised by lift_m.
+// sideways together by shift_m (left positive) and raised by lift_m; reach_m puts one hand
+// further forward than the other (left, right).
 struct PushPosture {
   double forward_m = 0.30;
   double down_m = 0.45;
   double spread_m = -0.06;  // both hands outward (negative: in toward the midline)
   void Declare(Schema* k);
-  void Apply(double shift_m, double lift_m, double weight, Intent* in) const;
+  void Apply(double shift_m, double lift_m, double weight, Intent* in,
+             const std::array<double, kArms>& reach_m = {}) const;
 };
 
 // Drives (P/P) to a stance behind the box's pushed face, offset sideways toward the side
@@ -48,6 +53,11 @@ class LineUp final : public Behaviour {
   static void Declare(Schema* k, LineUp* b);
   void Start(const Observation& o) override;
   void Act(const Observation& o, double t, Intent* in) override;
+  // Creeping in and the hands within done_gap_m of the face (for a side face, where the
+  // back face's hand gap of the phase conditions does not apply); with done_at: stance, as
+  // soon as the robot stands at the stance (before squaring up: a phase that must switch
+  // π_y to re-centre the torso's reach comes between).
+  bool Done() const override { return done_; }
 
  private:
   enum class Stage { kGoto, kAlign, kCreep };
@@ -57,6 +67,17 @@ class LineUp final : public Behaviour {
   double speed_m_s_ = 0.2, creep_m_s_ = 0.05, k_v_ = 3.0, k_y_ = 1.5;
   double yaw_gain_per_s_ = 2.0, steer_lead_ = 0.5, tol_m_ = 0.02, align_tol_rad_ = 0.01;
   double arms_in_ = 0.7;  // arm reach while manoeuvring, share of the push posture
+  // The face to line up on: back (the push toward the slot), or the box's right or left
+  // side (a sideways nudge); a side face is lined up on at its centre.
+  std::string face_name_ = "back";
+  BoxFace face_ = BoxFace::kBack;
+  double done_gap_m_ = 0.03;
+  std::string done_at_ = "touch";
+  // Mind the torso's reach: π_y(P) puts the heading within k_y·π/3 of its offset (the
+  // heading with the torso square), so drive forward or back, whichever heading the torso
+  // can reach (the nearer if both); and square up no further than it can.
+  bool mind_reach_ = false;
+  bool done_ = false;
   double yaw_cmd_ = 0.0, last_t_ = 0.0, offset_m_ = 0.0, creep_start_s_ = -1.0;
   Stage stage_ = Stage::kGoto;
 };
@@ -111,10 +132,17 @@ class PushStroke final : public Behaviour {
   void Start(const Observation& o) override;
   void Act(const Observation& o, double t, Intent* in) override;
   bool Done() const override { return done_; }
+  // With jam_margin_rad set: the box has not moved for jam_s while the pilot leans more
+  // than jam_margin_rad beyond the most it has leant while this box was sliding (its own
+  // lean, felt; remembered across strokes) — pushing harder than it takes to move this box,
+  // and it does not move: something holds it.
+  bool Jammed() const override { return jammed_; }
 
  private:
   PushPosture posture_;
   PushLean lean_;
+  double jam_margin_rad_ = 0.0, jam_s_ = 2.0, sliding_lean_rad_ = -1.0, last_sliding_s_ = -1e9, start_s_ = 0.0;
+  bool jammed_ = false;
   double speed_m_s_ = 0.15, final_speed_m_s_ = 0.06, slow_within_m_ = 0.6, lookahead_m_ = 0.8;
   double pre_slot_m_ = 0.0, min_ahead_m_ = 0.15;
   double stroke_m_ = 0.5, turn_stroke_m_ = 0.08, turn_tol_rad_ = 0.05, max_rel_rad_ = 0.14, max_drift_m_ = 0.05,
@@ -160,6 +188,45 @@ class LiftBox final : public Behaviour {
   PushPosture posture_;
   double lift_m_ = 0.12, ramp_s_ = 0.4, hold_s_ = 1.0, lean_rad_ = 0.1, adapt_per_s_ = 1.0;
   double yaw_cmd_ = 0.0, bias_rad_ = 0.0, last_t_ = 0.0;
+};
+
+// The pilot's probe of a box that will not move (paper Fig. 7, t = 31–32 s): holding the
+// push lean, reach one hand further into the face. Against a box held at that hand's side
+// the push loads the hand and the contact moment rises (felt with moment feedback on);
+// against a box free on that side the box would turn. The pilot reads the felt moment.
+class ProbePush final : public Behaviour {
+ public:
+  static void Declare(Schema* k, ProbePush* b);
+  void Start(const Observation& o) override;
+  void Act(const Observation& o, double t, Intent* in) override;
+
+ private:
+  PushPosture posture_;
+  std::string hand_ = "right";
+  double reach_m_ = 0.06, ramp_s_ = 1.0, lean_rad_ = 0.12, adapt_per_s_ = 1.0;
+  double yaw_cmd_ = 0.0, bias_rad_ = 0.0, last_t_ = 0.0;
+};
+
+// A short sideways nudge (π_s(D)) on the face the line-up put the hands on: square to that
+// face, hands centred, the lean found by feel as in a push stroke (PushLean) for a slow box
+// speed. Done once the box has moved moved_m, or it has not moved for stuck_s at full lean.
+// The stuck-box pilot uses it on the side of a box whose held corner it has felt, to move
+// the box off the obstacle before pushing on.
+class Nudge final : public Behaviour {
+ public:
+  static void Declare(Schema* k, Nudge* b);
+  void Start(const Observation& o) override;
+  void Act(const Observation& o, double t, Intent* in) override;
+  bool Done() const override { return done_; }
+
+ private:
+  PushPosture posture_;
+  PushLean lean_;
+  std::string face_name_ = "right";
+  BoxFace face_ = BoxFace::kRight;
+  double speed_m_s_ = 0.05, moved_m_ = 0.06, stuck_s_ = 4.0, k_y_ = 1.5, yaw_gain_per_s_ = 1.0, steer_lead_ = 0.3;
+  double yaw_cmd_ = 0.0, last_t_ = 0.0, box_x0_ = 0.0, box_y0_ = 0.0, last_moving_s_ = 0.0;
+  bool done_ = false;
 };
 
 }  // namespace dlmsim::pilot

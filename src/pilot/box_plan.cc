@@ -51,6 +51,30 @@ double HandGap(const Observation& o) {
   return gap;
 }
 
+BoxFace BoxFaceNamed(const std::string& name) {
+  return name == "right" ? BoxFace::kRight : (name == "left" ? BoxFace::kLeft : BoxFace::kBack);
+}
+
+double FaceHeading(const Observation& o, BoxFace face) {
+  const double h = BoxPushHeading(o);
+  if (face == BoxFace::kRight) return WrapAngle(h + 0.5 * std::numbers::pi);
+  if (face == BoxFace::kLeft) return WrapAngle(h - 0.5 * std::numbers::pi);
+  return h;
+}
+
+double FaceDepth(const Observation& o, BoxFace face) {
+  return face == BoxFace::kBack ? o.box_half_x_m : o.box_half_y_m;
+}
+
+double FaceGap(const Observation& o, BoxFace face) {
+  const double h = FaceHeading(o, face), d = FaceDepth(o, face);
+  const double nx = std::cos(h), ny = std::sin(h);
+  const double cx = o.box.x_m - d * nx, cy = o.box.y_m - d * ny;
+  double gap = 1e9;
+  for (const auto& hand : o.hand_m) gap = std::min(gap, (cx - hand[0]) * nx + (cy - hand[1]) * ny);
+  return gap;
+}
+
 double HandOffset(const Observation& o) {
   double cx, cy, nx, ny;
   PushedFace(o, &cx, &cy, &nx, &ny);

@@ -5,6 +5,8 @@
 #ifndef DLMSIM_PILOT_BOX_PLAN_H_
 #define DLMSIM_PILOT_BOX_PLAN_H_
 
+#include <string>
+
 #include "pilot/pilot.h"
 
 namespace dlmsim::pilot {
@@ -30,6 +32,16 @@ double PathHeading(const Observation& o, double lookahead_m, double pre_slot_m =
 
 // Distance from the nearer robot hand to the pushed face's plane (negative: pressing in), m.
 double HandGap(const Observation& o);
+
+// A face of the box to push, in the pusher's words: its back (the pushed face, the push
+// heading its normal), or its right or left side as seen from behind it (pushing the right
+// side moves the box to its left). The heading a push on that face drives the box, how deep
+// the box is behind it, and the nearer hand's distance to its plane (negative: pressing in).
+enum class BoxFace { kBack, kRight, kLeft };
+BoxFace BoxFaceNamed(const std::string& name);
+double FaceHeading(const Observation& o, BoxFace face);
+double FaceDepth(const Observation& o, BoxFace face);
+double FaceGap(const Observation& o, BoxFace face);
 
 // Lateral offset of the hands' midpoint from the pushed face's centre, in the box's frame
 // (left of the push direction positive), m.

@@ -31,7 +31,9 @@ void DeclareUntil(Schema* k, const std::string& p, Until* u) {
   k->Number(p + ".box_still_s", &u->box_still_s, 0.0, 1e5);
   k->Number(p + ".moment_above_nm", &u->moment_above_nm, 0.0, 1e3);
   k->Number(p + ".box_moved_m", &u->box_moved_m, 0.0, 1e3);
+  k->Number(p + ".box_off_seat_m", &u->box_off_seat_m, 0.0, 1e3);
   k->Bool(p + ".behaviour_done", &u->behaviour_done);
+  k->Bool(p + ".behaviour_jammed", &u->behaviour_jammed);
   k->Bool(p + ".latched", &u->latched_value);
   k->Number(p + ".timeout_s", &u->timeout_s, 0.0, 1e5);
 }
@@ -174,8 +176,13 @@ bool ScriptedPilot::Holds(const Until& u, const Observation& obs) const {
   check(u.box_still_s >= 0.0, obs.time_s - std::max(box_moved_s_, phase_start_s_) >= u.box_still_s);
   check(u.moment_above_nm >= 0.0, std::abs(obs.haptic_moment_nm) > u.moment_above_nm);
   check(u.latched >= 0, obs.latched == (u.latched == 1));
+  check(u.box_off_seat_m >= 0.0, [&] {
+    const SlotView v = BoxInSlotFrame(obs);
+    return std::hypot(v.along_m, v.lateral_m) > u.box_off_seat_m;
+  }());
   check(u.box_moved_m >= 0.0, std::hypot(obs.box.x_m - box_start_x_, obs.box.y_m - box_start_y_) >= u.box_moved_m);
   check(u.behaviour_done, behaviours_[phase_]->Done());
+  check(u.behaviour_jammed, behaviours_[phase_]->Jammed());
   return any && all;
 }
 

@@ -38,10 +38,12 @@ struct Until {
   double box_still_s = -1.0;         // the box has not moved (speed < 0.01 m/s) for this long
   double moment_above_nm = -1.0;     // |haptic moment| felt above this
   double box_moved_m = -1.0;         // the box has moved this far since the phase began
+  double box_off_seat_m = -1.0;      // the box's centre is further than this from the seat (not yet in the bay)
   int latched = -1;                  // the grip on the bar is closed (1) or open (0); −1: not set
   bool latched_value = false;        // as read (latched is set from it when the key is present)
   double box_gap_above_m = -1.0;     // both hands are farther than this from the pushed face
   bool behaviour_done = false;       // the behaviour says its job is done (e.g. a push stroke ended)
+  bool behaviour_jammed = false;     // the behaviour feels its push blocked (a push stroke's jam)
   double timeout_s = -1.0;           // ends the phase whatever the rest say
 };
 
@@ -53,6 +55,8 @@ class Behaviour {
   virtual void Act(const Observation& o, double phase_time_s, Intent* intent) = 0;
   // For `until: {behaviour_done: true}`: behaviours that end themselves say so here.
   virtual bool Done() const { return false; }
+  // For `behaviour_jammed: true`: a pushing behaviour that feels its push blocked says so.
+  virtual bool Jammed() const { return false; }
 };
 
 // A conditional exit from a phase: when `when` holds, go to phase `next` (checked in order,

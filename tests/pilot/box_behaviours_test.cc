@@ -108,6 +108,22 @@ TEST(BoxPlanTest, HandGapAndOffsetOnThePushedFace) {
   EXPECT_NEAR(HandGap(o), -0.02, 1e-12);
 }
 
+TEST(BoxPlanTest, SideFacesForANudge) {
+  // Box at the origin facing +x: pushing its right side (y = −0.15) drives it left (+y),
+  // its left side right; the nearer hand's gap is measured to that face's plane.
+  Observation o = View(0.0, 0.0, 0.0, 0.0, -0.35);
+  o.slot = {3.0, 0.0, 0.0};
+  EXPECT_NEAR(FaceHeading(o, BoxFace::kBack), 0.0, 1e-12);
+  EXPECT_NEAR(FaceHeading(o, BoxFace::kRight), 0.5 * kPi, 1e-12);
+  EXPECT_NEAR(FaceHeading(o, BoxFace::kLeft), -0.5 * kPi, 1e-12);
+  EXPECT_DOUBLE_EQ(FaceDepth(o, BoxFace::kRight), 0.15);
+  EXPECT_DOUBLE_EQ(FaceDepth(o, BoxFace::kBack), 0.2);
+  // Hands at y = −0.25 and −0.45: the nearer is 0.10 m off the right face.
+  EXPECT_NEAR(FaceGap(o, BoxFace::kRight), 0.10, 1e-12);
+  EXPECT_EQ(BoxFaceNamed("left"), BoxFace::kLeft);
+  EXPECT_EQ(BoxFaceNamed("back"), BoxFace::kBack);
+}
+
 std::unique_ptr<Behaviour> Make(const std::string& name, const std::string& params = "{}") {
   return MakeBehaviour(name, YAML::Load(params), "test.yaml", "test.yaml:1", PilotSettings{});
 }
@@ -167,6 +183,42 @@ TEST(BoxBehaviourTest, LiftRaisesTheHandsThenLowersThem) {
   const HandTarget h2 = HandFor(HumanArm{}, 0, after.arm_q_rad[0]);
   EXPECT_NEAR(h0.down_m - h1.down_m, 0.1, 1e-6);
   EXPECT_NEAR(h2.down_m, h0.down_m, 1e-6);
+}
+
+TEST(BoxBehaviourTest, ProbeReachesOneHandFurtherIntoTheFace) {
+  // The probe's right hand goes further forward than its left; the lean is held (the target
+  // adapts upward while the body, here never moving, lags it).
+  auto b = Make("probe_push", "{hand: right, reach_m: 0.12, ramp_s: 0.5, lean_rad: 0.06}");
+  Observation o = View(0.7, 0.0, 0.0);
+  b->Start(o);
+  Intent in;
+  for (int i = 0; i <= 1000; ++i) {
+    o.time_s = 0.001 * i;
+    b->Act(o, o.time_s, &in);
+  }
+  const HumanArm arm;
+  const HandTarget l = HandFor(arm, 0, in.arm_q_rad[0]), r = HandFor(arm, 1, in.arm_q_rad[1]);
+  EXPECT_GT(r.forward_m - l.forward_m, 0.05);
+  EXPECT_GE(in.lean_rad, 0.06 - 1e-9);
+}
+
+TEST(BoxBehaviourTest, NudgeTurnsTowardTheSideFacesNormalAndEndsOnceTheBoxMoved) {
+  // Nudging the right side of a box facing +x: the torso turns left (toward +90°), and the
+  // phase ends when the box has moved moved_m.
+  auto b = Make("nudge", "{face: right, moved_m: 0.1}");
+  Observation o = View(0.7, 0.0, 0.0);
+  b->Start(o);
+  Intent in;
+  for (int i = 0; i <= 500; ++i) {
+    o.time_s = 0.001 * i;
+    b->Act(o, o.time_s, &in);
+  }
+  EXPECT_GT(in.yaw_rad, 0.0);
+  EXPECT_FALSE(b->Done());
+  o.box.y_m = 0.11;
+  o.time_s += 0.001;
+  b->Act(o, o.time_s, &in);
+  EXPECT_TRUE(b->Done());
 }
 
 TEST(BoxBehaviourTest, ParametersAreChecked) {

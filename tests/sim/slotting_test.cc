@@ -84,5 +84,24 @@ TEST(SlotModesTest, PBeforeContactAndDWhilePushing) {
   EXPECT_GE(Metric(r, "switches_s"), 6.0);
 }
 
+// Paper Fig. 7: a hidden obstacle catches the box's corner. Feeling the contact moment when it
+// probes with one hand, the pilot learns which side is held, nudges the box off and slots it;
+// without moment feedback the same pilot feels nothing and the box stays caught (the robot
+// upright, so the difference is the feedback, not a fall).
+TEST(StuckBoxTest, FeelingTheMomentFreesTheBox) {
+  const RunResult on = RunScenario("box_slot_stuck");
+  const RunResult off = RunScenario("box_slot_stuck", {"feedback.moment_gain=0"});
+  EXPECT_FALSE(on.error) << on.error_reason;
+  EXPECT_FALSE(off.error) << off.error_reason;
+  EXPECT_EQ(on.verdict.verdict, "pass") << Failing(on);
+  EXPECT_GT(Metric(on, "peak_haptic_moment_nm"), 1.0);
+  EXPECT_FALSE(Crit(off, "box_in_slot").pass);
+  EXPECT_TRUE(Crit(off, "robot_upright").pass);
+  EXPECT_EQ(Metric(off, "peak_haptic_moment_nm"), 0.0);
+  // Caught, the box barely moves: well under the 2 m it travels into the slot.
+  EXPECT_LT(Metric(off, "box_path_m"), 0.5);
+  EXPECT_GT(Metric(on, "box_path_m"), 1.5);
+}
+
 }  // namespace
 }  // namespace dlmsim::sim

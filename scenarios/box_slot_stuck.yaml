@@ -1,0 +1,24 @@
+# Stuck box (paper Fig. 7): box slotting at destination 1 (as box_slot_d1_10.5kg) with an
+# obstacle the pilot cannot see: a short fixed rail (a horizontal capsule, models/scene_box.xml,
+# 14–24 cm up so the wheels pass under it) just beyond the box's far face, overlapping its
+# right edge by 2 cm, so the first push jams the box's far right corner on it. With moment
+# feedback on (contact-only, as the paper's operator asked for it) the pilot's one-hand probe
+# feels which side is held and it nudges the box off the rail before slotting on
+# (pilots/box_slot.yaml). The ablation without moment feedback: box_slot_stuck_no_moment.yaml.
+name: box_slot_stuck
+description: Slot the 10.5 kg box past a hidden obstacle that catches its far right corner.
+task: box_slot
+duration_s: 420
+seed: 3
+pilot: pilots/box_slot.yaml
+feedback: {moment_gain: 1.0, moment_mode: contact_only}
+world:
+  box:
+    mass_kg: 10.5
+    pose: [0.7, 0.0, 0.0]
+  slot:
+    pose: [2.7, 0.7, 25.0]
+  obstacle:
+    pose: [1.0, -0.16, 0.0]
+grading:
+  upright_pitch_rad: 0.6
