@@ -185,17 +185,23 @@ TEST(BoxBehaviourTest, LiftRaisesTheHandsThenLowersThem) {
   EXPECT_NEAR(h2.down_m, h0.down_m, 1e-6);
 }
 
+// Starts behaviour `b` on `o` and acts every 1 ms for `seconds` (the world held still).
+Intent ActFor(Behaviour* b, Observation* o, double seconds) {
+  b->Start(*o);
+  Intent in;
+  for (int i = 0; i <= static_cast<int>(std::lround(seconds * 1000.0)); ++i) {
+    o->time_s = 0.001 * i;
+    b->Act(*o, o->time_s, &in);
+  }
+  return in;
+}
+
 TEST(BoxBehaviourTest, ProbeReachesOneHandFurtherIntoTheFace) {
   // The probe's right hand goes further forward than its left; the lean is held (the target
   // adapts upward while the body, here never moving, lags it).
   auto b = Make("probe_push", "{hand: right, reach_m: 0.12, ramp_s: 0.5, lean_rad: 0.06}");
   Observation o = View(0.7, 0.0, 0.0);
-  b->Start(o);
-  Intent in;
-  for (int i = 0; i <= 1000; ++i) {
-    o.time_s = 0.001 * i;
-    b->Act(o, o.time_s, &in);
-  }
+  const Intent in = ActFor(b.get(), &o, 1.0);
   const HumanArm arm;
   const HandTarget l = HandFor(arm, 0, in.arm_q_rad[0]), r = HandFor(arm, 1, in.arm_q_rad[1]);
   EXPECT_GT(r.forward_m - l.forward_m, 0.05);
@@ -207,12 +213,7 @@ TEST(BoxBehaviourTest, NudgeTurnsTowardTheSideFacesNormalAndEndsOnceTheBoxMoved)
   // phase ends when the box has moved moved_m.
   auto b = Make("nudge", "{face: right, moved_m: 0.1}");
   Observation o = View(0.7, 0.0, 0.0);
-  b->Start(o);
-  Intent in;
-  for (int i = 0; i <= 500; ++i) {
-    o.time_s = 0.001 * i;
-    b->Act(o, o.time_s, &in);
-  }
+  Intent in = ActFor(b.get(), &o, 0.5);
   EXPECT_GT(in.yaw_rad, 0.0);
   EXPECT_FALSE(b->Done());
   o.box.y_m = 0.11;
