@@ -212,7 +212,7 @@ void PushBox::Declare(Schema* k, PushBox* b) {
 
 void PushBox::Start(const Observation& o) {
   yaw_cmd_ = o.self.phi_h_rad;
-  lean_.Start();
+  lean_.Start(o.time_s);
   yaw_bias_rad_ = 0.0;
   last_t_ = o.time_s;
   shift_m_ = 0.0;
@@ -269,9 +269,10 @@ void PushLean::Declare(Schema* k) {
   k->Number("params.adapt_per_s", &adapt_per_s, 0.0, 10.0);
 }
 
-void PushLean::Start() {
+void PushLean::Start(double t_s) {
   integral_rad_ = lean_ff_rad;
   bias_rad_ = 0.0;
+  giving_s_ = t_s;
 }
 
 void PushLean::Act(const Observation& o, double v_want_m_s, double dt_s, Intent* in) {
@@ -283,6 +284,17 @@ void PushLean::Act(const Observation& o, double v_want_m_s, double dt_s, Intent*
   // Holding a lean against the haptic push: the posture target adapts (as in `lean`).
   bias_rad_ = std::clamp(bias_rad_ + adapt_per_s * (lean - o.self.theta_h_rad) * dt_s, -0.3, 0.3);
   in->lean_rad = lean + bias_rad_;
+  if (o.box_speed_m_s >= kStuckSpeedMS || !at_max()) giving_s_ = o.time_s;
+}
+
+void HeldLean::Declare(Schema* k) {
+  k->Number("params.lean_rad", &lean_rad, -0.3, 0.3);
+  k->Number("params.adapt_per_s", &adapt_per_s, 0.0, 10.0);
+}
+
+void HeldLean::Act(const Observation& o, double dt_s, Intent* in) {
+  bias_rad_ = std::clamp(bias_rad_ + adapt_per_s * (lean_rad - o.self.theta_h_rad) * dt_s, -0.3, 0.3);
+  in->lean_rad = lean_rad + bias_rad_;
 }
 
 void PushStroke::Declare(Schema* k, PushStroke* b) {
@@ -321,13 +333,12 @@ void PushStroke::Declare(Schema* k, PushStroke* b) {
 void PushStroke::Start(const Observation& o) {
   jammed_ = false;
   start_s_ = o.time_s;
-  lean_.Start();
+  lean_.Start(o.time_s);
   yaw_cmd_ = o.self.phi_h_rad;
   last_t_ = o.time_s;
   box_x0_ = o.box.x_m;
   box_y0_ = o.box.y_m;
   offset0_m_ = HandOffset(o);
-  last_moving_s_ = o.time_s;
   shift_m_ = 0.0;
   heading_cmd_ = o.robot.yaw_rad;
   const double turn = WrapAngle(PathHeading(o, lookahead_m_, pre_slot_m_, min_ahead_m_) - BoxPushHeading(o));
@@ -390,7 +401,6 @@ void PushStroke::Act(const Observation& o, double, Intent* in) {
   const bool drifted = std::abs(shift_m_) >= max_shift_m_ && std::abs(HandOffset(o) - want_offset) > max_drift_m_;
   // Jammed (against a wall's end, say): leaning as hard as the pilot will and the box has
   // not moved for stuck_s — back off and plan again rather than lean on until falling.
-  if (o.box_speed_m_s >= kStuckSpeedMS || !lean_.at_max()) last_moving_s_ = o.time_s;
   if (jam_margin_rad_ > 0.0) {
     if (o.box_speed_m_s >= kStuckSpeedMS) {
       sliding_lean_rad_ = std::max(sliding_lean_rad_, o.self.theta_h_rad);
@@ -399,7 +409,7 @@ void PushStroke::Act(const Observation& o, double, Intent* in) {
     jammed_ = sliding_lean_rad_ >= 0.0 && o.time_s - std::max(last_sliding_s_, start_s_) >= jam_s_ &&
               o.self.theta_h_rad > sliding_lean_rad_ + jam_margin_rad_;
   }
-  const bool stuck = stuck_s_ > 0.0 && o.time_s - last_moving_s_ > stuck_s_;
+  const bool stuck = stuck_s_ > 0.0 && lean_.stalled_s(o.time_s) > stuck_s_;
   // The robot tips further than any push needs (it leans on a box that will not give).
   const bool tipping = std::abs(o.robot_pitch_rad) > tip_rad_;
   done_ = done_ || far || turned || needs_turn || askew || drifted || stuck || tipping;
@@ -446,13 +456,12 @@ void LiftBox::Declare(Schema* k, LiftBox* b) {
   k->Number("params.lift_m", &b->lift_m_, 0.0, 0.3);
   k->Number("params.ramp_s", &b->ramp_s_, 0.0, 5.0);
   k->Number("params.hold_s", &b->hold_s_, 0.0, 30.0);
-  k->Number("params.lean_rad", &b->lean_rad_, -0.3, 0.3);
-  k->Number("params.adapt_per_s", &b->adapt_per_s_, 0.0, 10.0);
+  b->lean_.Declare(k);
 }
 
 void LiftBox::Start(const Observation& o) {
   yaw_cmd_ = o.self.phi_h_rad;
-  bias_rad_ = 0.0;
+  lean_.Start();
   last_t_ = o.time_s;
 }
 
@@ -460,8 +469,7 @@ void LiftBox::Act(const Observation& o, double t, Intent* in) {
   // Up over ramp_s, held, then down again over ramp_s.
   const double up = ramp_s_ > 0.0 ? std::clamp(std::min(t, 2.0 * ramp_s_ + hold_s_ - t) / ramp_s_, 0.0, 1.0) : 1.0;
   const double dt = StepDt(o.time_s, &last_t_);
-  bias_rad_ = std::clamp(bias_rad_ + adapt_per_s_ * (lean_rad_ - o.self.theta_h_rad) * dt, -0.3, 0.3);
-  in->lean_rad = lean_rad_ + bias_rad_;
+  lean_.Act(o, dt, in);
   in->yaw_rad = yaw_cmd_;
   posture_.Apply(0.0, up * lift_m_, 1.0, in);
 }
@@ -471,20 +479,18 @@ void ProbePush::Declare(Schema* k, ProbePush* b) {
   k->Enum("params.hand", &b->hand_, {"left", "right"});
   k->Number("params.reach_m", &b->reach_m_, 0.0, 0.15);
   k->Number("params.ramp_s", &b->ramp_s_, 0.0, 5.0);
-  k->Number("params.lean_rad", &b->lean_rad_, -0.3, 0.3);
-  k->Number("params.adapt_per_s", &b->adapt_per_s_, 0.0, 10.0);
+  b->lean_.Declare(k);
 }
 
 void ProbePush::Start(const Observation& o) {
   yaw_cmd_ = o.self.phi_h_rad;
-  bias_rad_ = 0.0;
+  lean_.Start();
   last_t_ = o.time_s;
 }
 
 void ProbePush::Act(const Observation& o, double t, Intent* in) {
   const double dt = StepDt(o.time_s, &last_t_);
-  bias_rad_ = std::clamp(bias_rad_ + adapt_per_s_ * (lean_rad_ - o.self.theta_h_rad) * dt, -0.3, 0.3);
-  in->lean_rad = lean_rad_ + bias_rad_;
+  lean_.Act(o, dt, in);
   in->yaw_rad = yaw_cmd_;
   const double up = ramp_s_ > 0.0 ? std::min(1.0, t / ramp_s_) : 1.0;
   std::array<double, kArms> reach{};
@@ -505,11 +511,10 @@ void Nudge::Declare(Schema* k, Nudge* b) {
 }
 
 void Nudge::Start(const Observation& o) {
-  lean_.Start();
+  lean_.Start(o.time_s);
   face_ = BoxFaceNamed(face_name_);
   yaw_cmd_ = o.self.phi_h_rad;
   last_t_ = o.time_s;
-  last_moving_s_ = o.time_s;
   box_x0_ = o.box.x_m;
   box_y0_ = o.box.y_m;
   done_ = false;
@@ -520,8 +525,7 @@ void Nudge::Act(const Observation& o, double, Intent* in) {
   in->yaw_rad = SteerTorso(o, &yaw_cmd_, FaceHeading(o, face_), k_y_, steer_lead_, yaw_gain_per_s_, dt);
   lean_.Act(o, speed_m_s_, dt, in);
   posture_.Apply(0.0, 0.0, 1.0, in);
-  if (o.box_speed_m_s >= kStuckSpeedMS || !lean_.at_max()) last_moving_s_ = o.time_s;
-  const bool stuck = stuck_s_ > 0.0 && o.time_s - last_moving_s_ > stuck_s_;
+  const bool stuck = stuck_s_ > 0.0 && lean_.stalled_s(o.time_s) > stuck_s_;
   done_ = done_ || stuck || std::hypot(o.box.x_m - box_x0_, o.box.y_m - box_y0_) >= moved_m_;
 }
 

@@ -91,14 +91,29 @@ struct PushLean {
   // light box runs ahead of the speed wanted (default: as far back as forward).
   double min_lean_rad = -1.0;
   void Declare(Schema* k);
-  void Start();
+  void Start(double t_s);
   // The lean has reached its cap: the pilot will not push harder.
   bool at_max() const { return integral_rad_ >= max_lean_rad - 1e-9; }
   // Sets in->lean_rad for the box speed wanted.
   void Act(const Observation& o, double v_want_m_s, double dt_s, Intent* in);
+  // How long the pilot has leant as hard as it will without the box moving (s).
+  double stalled_s(double t_s) const { return t_s - giving_s_; }
 
  private:
   double integral_rad_ = 0.0, bias_rad_ = 0.0;
+  double giving_s_ = 0.0;  // last time the box moved or the lean was below its cap
+};
+
+// A fixed lean held against the haptic push: the posture target adapts (as in `lean`).
+struct HeldLean {
+  explicit HeldLean(double lean) : lean_rad(lean) {}
+  double lean_rad, adapt_per_s = 1.0;
+  void Declare(Schema* k);
+  void Start() { bias_rad_ = 0.0; }
+  void Act(const Observation& o, double dt_s, Intent* in);
+
+ private:
+  double bias_rad_ = 0.0;
 };
 
 // Pushes the box into the slot in π_s(D): a speed loop on the box's speed sets the lean
@@ -147,7 +162,7 @@ class PushStroke final : public Behaviour {
   double pre_slot_m_ = 0.0, min_ahead_m_ = 0.15;
   double stroke_m_ = 0.5, turn_stroke_m_ = 0.08, turn_tol_rad_ = 0.05, max_rel_rad_ = 0.14, max_drift_m_ = 0.05,
          lift_m_ = 0.08;
-  double stuck_s_ = 3.0, last_moving_s_ = 0.0;      // give up a stroke stuck this long at full lean
+  double stuck_s_ = 3.0;                            // give up a stroke stuck this long at full lean
   double tip_rad_ = 0.3;                            // ... or when the robot pitches beyond this
   double angle_gain_ = 0.0, max_angle_rad_ = 0.05;  // push angle per rad of turn wanted
   double angle_damping_s_ = 0.0;                    // ... less this per rad/s of box turn rate
@@ -186,8 +201,9 @@ class LiftBox final : public Behaviour {
 
  private:
   PushPosture posture_;
-  double lift_m_ = 0.12, ramp_s_ = 0.4, hold_s_ = 1.0, lean_rad_ = 0.1, adapt_per_s_ = 1.0;
-  double yaw_cmd_ = 0.0, bias_rad_ = 0.0, last_t_ = 0.0;
+  HeldLean lean_{0.1};
+  double lift_m_ = 0.12, ramp_s_ = 0.4, hold_s_ = 1.0;
+  double yaw_cmd_ = 0.0, last_t_ = 0.0;
 };
 
 // The pilot's probe of a box that will not move (paper Fig. 7, t = 31–32 s): holding the
@@ -203,8 +219,9 @@ class ProbePush final : public Behaviour {
  private:
   PushPosture posture_;
   std::string hand_ = "right";
-  double reach_m_ = 0.06, ramp_s_ = 1.0, lean_rad_ = 0.12, adapt_per_s_ = 1.0;
-  double yaw_cmd_ = 0.0, bias_rad_ = 0.0, last_t_ = 0.0;
+  HeldLean lean_{0.12};
+  double reach_m_ = 0.06, ramp_s_ = 1.0;
+  double yaw_cmd_ = 0.0, last_t_ = 0.0;
 };
 
 // A short sideways nudge (π_s(D)) on the face the line-up put the hands on: square to that
@@ -225,7 +242,7 @@ class Nudge final : public Behaviour {
   std::string face_name_ = "right";
   BoxFace face_ = BoxFace::kRight;
   double speed_m_s_ = 0.05, moved_m_ = 0.06, stuck_s_ = 4.0, k_y_ = 1.5, yaw_gain_per_s_ = 1.0, steer_lead_ = 0.3;
-  double yaw_cmd_ = 0.0, last_t_ = 0.0, box_x0_ = 0.0, box_y0_ = 0.0, last_moving_s_ = 0.0;
+  double yaw_cmd_ = 0.0, last_t_ = 0.0, box_x0_ = 0.0, box_y0_ = 0.0;
   bool done_ = false;
 };
 
