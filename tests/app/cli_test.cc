@@ -26,6 +26,8 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "scratch_dir.h"
+
 namespace {
 
 using ::testing::HasSubstr;
@@ -70,25 +72,9 @@ bool NamesFileAndLine(const std::string& text, const std::string& path) {
 
 class CliTest : public ::testing::Test {
  protected:
-  void SetUp() override {
-    std::string templ = ::testing::TempDir() + "cli_test_XXXXXX";
-    ASSERT_NE(mkdtemp(templ.data()), nullptr) << "mkdtemp failed for " << templ;
-    dir_ = templ;
-    std::filesystem::create_directories(dir_ + "/io");
-  }
-  void TearDown() override {
-    std::error_code ec;
-    std::filesystem::remove_all(dir_, ec);
-  }
+  void SetUp() override { std::filesystem::create_directories(dir_ + "/io"); }
 
-  std::string WriteFile(const std::string& name, const std::string& content) {
-    const std::string path = dir_ + "/" + name;
-    std::ofstream out(path, std::ios::binary);
-    out << content;
-    out.close();
-    EXPECT_TRUE(out.good()) << "could not write " << path;
-    return path;
-  }
+  std::string WriteFile(const std::string& name, const std::string& content) { return scratch_.Write(name, content); }
 
   // Runs the binary with `args` in `cwd` (the scratch dir by default), capturing stdout and
   // stderr to files; kills it after timeout_s.
@@ -167,7 +153,8 @@ class CliTest : public ::testing::Test {
     EXPECT_FALSE(std::filesystem::exists(out_dir)) << "output written for a rejected scenario";
   }
 
-  std::string dir_;
+  dlmsim::testing::ScratchDir scratch_{"cli_test"};
+  const std::string dir_ = scratch_.path();
   int calls_ = 0;
 };
 

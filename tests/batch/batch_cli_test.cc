@@ -19,6 +19,7 @@
 #include <gtest/gtest.h>
 
 #include "batch_test_util.h"
+#include "scratch_dir.h"
 
 namespace dlmsim::batch_test {
 namespace {
@@ -48,20 +49,10 @@ std::string SweepYaml(const std::vector<std::string>& scenarios, int seeds, cons
 
 class BatchCliTest : public ::testing::Test {
  protected:
-  void SetUp() override {
-    std::string templ = ::testing::TempDir() + "batch_cli_test_XXXXXX";
-    ASSERT_NE(mkdtemp(templ.data()), nullptr);
-    dir_ = templ;
-  }
   void TearDown() override {
-    std::error_code ec;
-    if (!HasFailure()) fs::remove_all(dir_, ec);
+    if (HasFailure()) scratch_.Keep();  // the runs' outputs are the evidence
   }
-  std::string File(const std::string& name, const std::string& text) {
-    const std::string path = dir_ + "/" + name;
-    WriteText(path, text);
-    return path;
-  }
+  std::string File(const std::string& name, const std::string& text) { return scratch_.Write(name, text); }
   // A copy of the shipped scenario under another name (so a test hook can single it out).
   std::string NamedScenario(const std::string& name) {
     std::string text = ReadAll(kStationKeeping);
@@ -70,7 +61,8 @@ class BatchCliTest : public ::testing::Test {
     text.replace(at, std::string("name: station_keeping").size(), "name: " + name);
     return File(name + ".yaml", text);
   }
-  std::string dir_;
+  dlmsim::testing::ScratchDir scratch_{"batch_cli_test"};
+  const std::string dir_ = scratch_.path();
 };
 
 // The Ant JUnit schema (Apache-2.0, see its header), kept beside the test so the check always runs.

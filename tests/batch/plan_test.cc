@@ -14,6 +14,7 @@
 
 #include "batch_test_util.h"
 #include "core/error.h"
+#include "scratch_dir.h"
 
 namespace dlmsim::batch {
 namespace {
@@ -25,17 +26,7 @@ using ::testing::StartsWith;
 
 class PlanTest : public ::testing::Test {
  protected:
-  void SetUp() override {
-    std::string templ = ::testing::TempDir() + "plan_test_XXXXXX";
-    ASSERT_NE(mkdtemp(templ.data()), nullptr);
-    dir_ = templ;
-  }
-  void TearDown() override { std::filesystem::remove_all(dir_); }
-  std::string File(const std::string& name, const std::string& text) {
-    const std::string path = dir_ + "/" + name;
-    WriteText(path, text);
-    return path;
-  }
+  std::string File(const std::string& name, const std::string& text) { return scratch_.Write(name, text); }
   // The InputError message ExpandPlan throws for `text`, or "" when it accepts it.
   std::string ErrorOf(const std::string& text) {
     const std::string path = File("bad.yaml", text);
@@ -46,7 +37,8 @@ class PlanTest : public ::testing::Test {
     }
     return "";
   }
-  std::string dir_;
+  dlmsim::testing::ScratchDir scratch_{"plan_test"};
+  const std::string dir_ = scratch_.path();
 };
 
 TEST_F(PlanTest, ExpandsGridTimesSeedsInOrder) {

@@ -22,6 +22,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include "core/error.h"
+#include "scratch_dir.h"
 
 namespace dlmsim {
 namespace {
@@ -102,24 +103,9 @@ std::string At(int line, const std::string& key) {
 // A unique scratch directory per test, removed afterwards.
 class SchemaTest : public ::testing::Test {
  protected:
-  void SetUp() override {
-    std::string templ = ::testing::TempDir() + "schema_test_XXXXXX";
-    ASSERT_NE(mkdtemp(templ.data()), nullptr) << "mkdtemp failed for " << templ;
-    dir_ = templ;
-  }
-  void TearDown() override {
-    std::error_code ec;
-    std::filesystem::remove_all(dir_, ec);
-  }
-  std::string WriteFile(const std::string& name, const std::string& content) {
-    const std::string path = dir_ + "/" + name;
-    std::ofstream out(path, std::ios::binary);
-    out << content;
-    out.close();
-    EXPECT_TRUE(out.good()) << "could not write " << path;
-    return path;
-  }
-  std::string dir_;
+  std::string WriteFile(const std::string& name, const std::string& content) { return scratch_.Write(name, content); }
+  dlmsim::testing::ScratchDir scratch_{"schema_test"};
+  const std::string dir_ = scratch_.path();
 };
 
 // --- accepted values ---------------------------------------------------------------------

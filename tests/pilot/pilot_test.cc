@@ -11,6 +11,7 @@
 #include "pilot/behaviours.h"
 #include "pilot/scripted.h"
 #include "scenario/scenario.h"
+#include "scratch_dir.h"
 #include "sim/simulation.h"
 #include "test_paths.h"
 
@@ -21,13 +22,7 @@ using ::testing::HasSubstr;
 
 class PilotFileTest : public ::testing::Test {
  protected:
-  std::string Write(const std::string& text) {
-    const std::string dir = ::testing::TempDir() + "/pilot_test";
-    std::filesystem::create_directories(dir);
-    const std::string path = dir + "/p" + std::to_string(n_++) + ".yaml";
-    std::ofstream(path) << text;
-    return path;
-  }
+  std::string Write(const std::string& text) { return dir_.Write("p" + std::to_string(n_++) + ".yaml", text); }
   std::string Error(const std::string& text) {
     try {
       LoadPilotFile(Write(text));
@@ -37,6 +32,7 @@ class PilotFileTest : public ::testing::Test {
     ADD_FAILURE() << "expected an InputError";
     return "";
   }
+  dlmsim::testing::ScratchDir dir_{"pilot_test"};
   int n_ = 0;
 };
 

@@ -18,6 +18,7 @@
 #include <gtest/gtest.h>
 
 #include "core/error.h"
+#include "scratch_dir.h"
 #include "test_paths.h"
 
 // Counts heap allocations so the test can show TraceReplay::Sample makes none. GCC pairs
@@ -87,16 +88,8 @@ std::vector<HmiSample> RandomSamples(int rows, double rate_hz, std::uint64_t see
 
 class TraceTest : public ::testing::Test {
  protected:
-  std::string Dir() {
-    const std::string dir = ::testing::TempDir() + "/trace_test";
-    std::filesystem::create_directories(dir);
-    return dir;
-  }
-  std::string Write(const std::string& text) {
-    const std::string path = Dir() + "/t" + std::to_string(n_++) + ".csv";
-    std::ofstream(path, std::ios::binary) << text;
-    return path;
-  }
+  const std::string& Dir() const { return dir_.path(); }
+  std::string Write(const std::string& text) { return dir_.Write("t" + std::to_string(n_++) + ".csv", text); }
   // The InputError message for `text` parsed as "x.csv".
   std::string Error(const std::string& text) {
     try {
@@ -109,6 +102,7 @@ class TraceTest : public ::testing::Test {
     ADD_FAILURE() << "expected an InputError for:\n" << text;
     return "";
   }
+  dlmsim::testing::ScratchDir dir_{"trace_test"};
   int n_ = 0;
 };
 

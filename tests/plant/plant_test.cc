@@ -7,6 +7,7 @@
 
 #include "core/error.h"
 #include "plant/plant.h"
+#include "scratch_dir.h"
 #include "test_paths.h"
 
 namespace dlmsim::plant {
@@ -148,11 +149,9 @@ TEST(PlantTest, MissingModelPartsAreNamed) {
 }
 
 TEST(PlantTest, AModelMuJoCoRejectsIsAnInputErrorWithItsMessageAndTheFile) {
-  const std::string path = ::testing::TempDir() + "/plant_test_bad.xml";
-  {
-    std::ofstream out(path);
-    out << "<mujoco><worldbody><geom type=\"sphere\" size=\"-1\"/></worldbody>\n";  // unclosed
-  }
+  const dlmsim::testing::ScratchDir scratch("plant_test");
+  const std::string path =
+      scratch.Write("bad.xml", "<mujoco><worldbody><geom type=\"sphere\" size=\"-1\"/></worldbody>\n");  // unclosed
   try {
     LoadModel(path);
     FAIL() << "expected InputError";

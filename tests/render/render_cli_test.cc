@@ -25,6 +25,7 @@
 #include "render/run_renderer.h"
 #include "render/subprocess.h"
 #include "render/video.h"
+#include "scratch_dir.h"
 #include "sim/state_log.h"
 #include "test_paths.h"
 
@@ -161,25 +162,26 @@ long ExpectedFrames(const std::string& run_dir, int fps) {
 class RenderCli : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    char tmpl[] = "/tmp/dlmsim-render-cli-XXXXXX";
-    dir_ = new std::string(mkdtemp(tmpl));
+    scratch_ = new dlmsim::testing::ScratchDir("render_cli");
+    dir_ = new std::string(scratch_->path());
     run_ = new std::string(*dir_ + "/run");
     const Outcome o = Invoke(Cat({kBinary, "run", kScenario, "--out", *run_, "--quiet"}, kClip), *dir_);
     ASSERT_TRUE(o.code == 0 || o.code == 1) << o.err;
   }
   static void TearDownTestSuite() {
-    std::error_code ec;
-    fs::remove_all(*dir_, ec);
     delete run_;
     delete dir_;
+    delete scratch_;
   }
   static const std::string& dir() { return *dir_; }
   static const std::string& run() { return *run_; }
 
  private:
+  static dlmsim::testing::ScratchDir* scratch_;
   static std::string* dir_;
   static std::string* run_;
 };
+dlmsim::testing::ScratchDir* RenderCli::scratch_ = nullptr;
 std::string* RenderCli::dir_ = nullptr;
 std::string* RenderCli::run_ = nullptr;
 
@@ -342,8 +344,8 @@ TEST_F(RenderCli, PlotPicksUpHandColumnsAndBatches) {
 // Rendering reads the finished run directory only: the run's outputs are byte-identical with
 // and without --video, and `run --video --plots` delivers the video and the figures.
 TEST(RunVideo, LogIsByteIdenticalWithAndWithoutVideo) {
-  char tmpl[] = "/tmp/dlmsim-render-run-XXXXXX";
-  const std::string dir = mkdtemp(tmpl);
+  const dlmsim::testing::ScratchDir scratch("render_run");
+  const std::string& dir = scratch.path();
   const Outcome plain = Invoke(Cat({kBinary, "run", kScenario, "--out", dir + "/plain", "--quiet"}, kClip), dir);
   ASSERT_TRUE(plain.code == 0 || plain.code == 1) << plain.err;
   const std::string video = dir + "/run.mp4";
@@ -374,8 +376,6 @@ TEST(RunVideo, LogIsByteIdenticalWithAndWithoutVideo) {
   EXPECT_EQ(bad.code, kExitInput) << bad.err;
   EXPECT_EQ(Lines(bad.err), 1) << bad.err;
   EXPECT_FALSE(fs::exists(dir + "/bad/log.csv"));
-  std::error_code ec;
-  fs::remove_all(dir, ec);
 }
 
 }  // namespace

@@ -20,6 +20,7 @@
 #include "render/ffmpeg_encoder.h"
 #include "render/subprocess.h"
 #include "render/video.h"
+#include "scratch_dir.h"
 #include "sim/state_log.h"
 
 namespace dlmsim::render {
@@ -28,22 +29,6 @@ namespace {
 namespace fs = std::filesystem;
 using ::testing::Contains;
 using ::testing::HasSubstr;
-
-class TempDir {
- public:
-  TempDir() {
-    char tmpl[] = "/tmp/dlmsim-render-unit-XXXXXX";
-    path_ = mkdtemp(tmpl);
-  }
-  ~TempDir() {
-    std::error_code ec;
-    fs::remove_all(path_, ec);
-  }
-  const std::string& path() const { return path_; }
-
- private:
-  std::string path_;
-};
 
 // An executable fixture script standing in for ffmpeg.
 std::string WriteScript(const std::string& dir, const std::string& name, const std::string& body) {
@@ -136,7 +121,7 @@ TEST(FfmpegArgs, IsAnArgumentVectorForH264Mp4) {
 }
 
 TEST(CheckVideoOptions, RejectsBadOutputs) {
-  TempDir dir;
+  const dlmsim::testing::ScratchDir dir("render_unit");
   VideoOptions o;
   o.out_path = dir.path() + "/clip.mp4";
   EXPECT_NO_THROW(CheckVideoOptions(o));
@@ -174,7 +159,7 @@ void FeedFrames(FfmpegEncoder* enc, int n) {
 }
 
 TEST(FfmpegEncoder, WritesTheFileOnlyWhenDone) {
-  TempDir dir;
+  const dlmsim::testing::ScratchDir dir("render_unit");
   const std::string out = dir.path() + "/ok.mp4";
   FfmpegEncoder enc(SmallSettings(out));
   FeedFrames(&enc, 12);
@@ -186,7 +171,7 @@ TEST(FfmpegEncoder, WritesTheFileOnlyWhenDone) {
 }
 
 TEST(FfmpegEncoder, AbandonedEncoderLeavesNothing) {
-  TempDir dir;
+  const dlmsim::testing::ScratchDir dir("render_unit");
   {
     FfmpegEncoder enc(SmallSettings(dir.path() + "/abandoned.mp4"));
     FeedFrames(&enc, 3);
@@ -195,7 +180,7 @@ TEST(FfmpegEncoder, AbandonedEncoderLeavesNothing) {
 }
 
 TEST(FfmpegEncoder, MissingProgramIsARuntimeError) {
-  TempDir dir;
+  const dlmsim::testing::ScratchDir dir("render_unit");
   EncoderSettings s = SmallSettings(dir.path() + "/x.mp4");
   s.program = "dlmsim-no-such-ffmpeg";
   try {
@@ -209,14 +194,14 @@ TEST(FfmpegEncoder, MissingProgramIsARuntimeError) {
 }
 
 TEST(FfmpegEncoder, UnwritablePathIsAnInputError) {
-  TempDir dir;
+  const dlmsim::testing::ScratchDir dir("render_unit");
   EXPECT_THROW(FfmpegEncoder enc(SmallSettings(dir.path() + "/missing/x.mp4")), InputError);
 }
 
 // An encoder that dies at once: the writer gets EPIPE (never SIGPIPE), the next frame
 // reports ffmpeg's own message, and all of it well within a second.
 TEST(FfmpegEncoder, EncoderDeathIsReportedWithoutAHang) {
-  TempDir dir;
+  const dlmsim::testing::ScratchDir dir("render_unit");
   EncoderSettings s = SmallSettings(dir.path() + "/dead.mp4");
   s.program = WriteScript(dir.path(), "fake-ffmpeg", "echo 'fake encoder: codec exploded' >&2; exit 7");
   s.width = 640;  // frames larger than the pipe buffer, so a write must notice
@@ -239,7 +224,7 @@ TEST(FfmpegEncoder, EncoderDeathIsReportedWithoutAHang) {
 
 // An encoder that reads everything and then fails: Finish() reports it, no file appears.
 TEST(FfmpegEncoder, EncoderFailureAtTheEndRemovesTheTempFile) {
-  TempDir dir;
+  const dlmsim::testing::ScratchDir dir("render_unit");
   EncoderSettings s = SmallSettings(dir.path() + "/late.mp4");
   s.program = WriteScript(dir.path(), "fake-ffmpeg", "cat >/dev/null; echo 'fake encoder: disk on fire' >&2; exit 1");
   FfmpegEncoder enc(s);

@@ -17,6 +17,7 @@
 
 #include "core/error.h"
 #include "core/schema.h"
+#include "scratch_dir.h"
 
 namespace dlmsim::scenario {
 namespace {
@@ -52,23 +53,7 @@ constexpr char kTail[] =
 
 class ScenarioTest : public ::testing::Test {
  protected:
-  void SetUp() override {
-    std::string templ = ::testing::TempDir() + "scenario_test_XXXXXX";
-    ASSERT_NE(mkdtemp(templ.data()), nullptr) << "mkdtemp failed for " << templ;
-    dir_ = templ;
-  }
-  void TearDown() override {
-    std::error_code ec;
-    std::filesystem::remove_all(dir_, ec);
-  }
-  std::string WriteFile(const std::string& name, const std::string& content) {
-    const std::string path = dir_ + "/" + name;
-    std::ofstream out(path, std::ios::binary);
-    out << content;
-    out.close();
-    EXPECT_TRUE(out.good()) << "could not write " << path;
-    return path;
-  }
+  std::string WriteFile(const std::string& name, const std::string& content) { return scratch_.Write(name, content); }
   // The message of loading a file whose content is `content` (which must fail).
   std::string LoadError(const std::string& content, const std::vector<std::string>& overrides = {}) {
     const std::string path = WriteFile("bad.yaml", content);
@@ -77,7 +62,8 @@ class ScenarioTest : public ::testing::Test {
   std::string At(int line, const std::string& key) const {
     return dir_ + "/bad.yaml:" + std::to_string(line) + ": " + key + ": ";
   }
-  std::string dir_;
+  dlmsim::testing::ScratchDir scratch_{"scenario_test"};
+  const std::string dir_ = scratch_.path();
 };
 
 // --- the shipped scenario ----------------------------------------------------------------

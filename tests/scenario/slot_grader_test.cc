@@ -24,6 +24,7 @@
 #include "scenario/scenario.h"
 #include "scenario/slot_grader.h"
 #include "scenario/world.h"
+#include "scratch_dir.h"
 #include "test_paths.h"
 
 namespace dlmsim::scenario {
@@ -65,12 +66,6 @@ class SlotGraderTest : public ::testing::Test {
     scenario_.box.pose = {0.7, 0.0, 0.0};
     Load(dlmsim::testing::ModelDir() + "/scene_box.xml");
   }
-  void TearDown() override {
-    if (!dir_.empty()) {
-      std::error_code ec;
-      std::filesystem::remove_all(dir_, ec);
-    }
-  }
 
   void Load(const std::string& path) {
     plant_ = std::make_unique<plant::Plant>(plant::LoadModel(path), path);
@@ -79,20 +74,13 @@ class SlotGraderTest : public ::testing::Test {
 
   // A copy of scene_box.xml with `from` replaced by `to`, beside a copy of the robot it includes.
   std::string ModifiedScene(const std::string& from, const std::string& to) {
-    if (dir_.empty()) {
-      std::string templ = ::testing::TempDir() + "slot_grader_test_XXXXXX";
-      if (mkdtemp(templ.data()) == nullptr) ADD_FAILURE() << "mkdtemp failed for " << templ;
-      dir_ = templ;
-    }
     std::string xml = ReadFile(dlmsim::testing::ModelDir() + "/scene_box.xml");
     const auto at = xml.find(from);
     EXPECT_NE(at, std::string::npos) << "scene_box.xml has no " << from;
     if (at != std::string::npos) xml.replace(at, from.size(), to);
-    std::filesystem::copy_file(dlmsim::testing::ModelDir() + "/satyrr.xml", dir_ + "/satyrr.xml",
+    std::filesystem::copy_file(dlmsim::testing::ModelDir() + "/satyrr.xml", scratch_ / "satyrr.xml",
                                std::filesystem::copy_options::overwrite_existing);
-    const std::string path = dir_ + "/scene_box.xml";
-    std::ofstream(path, std::ios::binary) << xml;
-    return path;
+    return scratch_.Write("scene_box.xml", xml);
   }
 
   // The box at (x, y, yaw) in the slot frame, resting on the floor, moving at `speed_m_s`
@@ -147,7 +135,7 @@ class SlotGraderTest : public ::testing::Test {
   std::unique_ptr<plant::Plant> plant_;
   WorldIndex world_;
   control::ControllerStatus status_;
-  std::string dir_;
+  dlmsim::testing::ScratchDir scratch_{"slot_grader_test"};
 };
 
 TEST_F(SlotGraderTest, BayIsReadFromTheSlotGeoms) {

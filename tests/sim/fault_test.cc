@@ -11,6 +11,7 @@
 #include <gtest/gtest.h>
 
 #include "scenario/scenario.h"
+#include "scratch_dir.h"
 #include "sim/simulation.h"
 #include "test_paths.h"
 
@@ -54,8 +55,8 @@ TEST(FaultTest, AHealthyRunIsNotAnError) {
 }
 
 TEST(FaultTest, TheCommandLineExitsThreeAndStillWritesItsSummaryAndLog) {
-  const std::string out = ::testing::TempDir() + "/fault_cli";
-  std::filesystem::remove_all(out);
+  const dlmsim::testing::ScratchDir scratch("fault_cli");
+  const std::string out = scratch / "run";
   std::ostringstream c;
   c << "'" << dlmsim::testing::Binary() << "' run '" << dlmsim::testing::SourceDir()
     << "/scenarios/station_keeping.yaml' --quiet --out '" << out

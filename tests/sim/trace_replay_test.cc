@@ -13,6 +13,7 @@
 
 #include "pilot/trace.h"
 #include "scenario/scenario.h"
+#include "scratch_dir.h"
 #include "sim/simulation.h"
 #include "test_paths.h"
 
@@ -44,7 +45,8 @@ TEST(TraceReplayTest, ARecordedRunReplaysToTheSameVerdictAndTrajectory) {
     rec.record_trace = true;
     Simulation original(scenario::LoadScenario(scen, {}), DefaultPaths(), rec);
     const RunResult a = original.Run();
-    const std::string trace = ::testing::TempDir() + "/" + name + "_trace.csv";
+    const dlmsim::testing::ScratchDir scratch("trace_replay");
+    const std::string trace = scratch / (std::string(name) + "_trace.csv");
     pilot::WriteTraceFile(trace, original.recorded_trace());
     EXPECT_EQ(original.recorded_trace().size(), static_cast<std::size_t>(std::lround(a.sim_time_s * 200.0)));
 
@@ -78,24 +80,25 @@ TEST(TraceReplayTest, TheShippedTracesReplayAndPass) {
   }
 }
 
-int RunCli(const std::string& args) {
+// Runs the binary with `args`, its stderr to err.txt in `dir`.
+int RunCli(const dlmsim::testing::ScratchDir& dir, const std::string& args) {
   std::ostringstream c;  // (a stream: GCC 12 misreads "literal" + std::string as overlapping)
-  c << "'" << dlmsim::testing::Binary() << "' " << args << " >/dev/null 2>" << ::testing::TempDir() << "/err.txt";
+  c << "'" << dlmsim::testing::Binary() << "' " << args << " >/dev/null 2>'" << (dir / "err.txt") << "'";
   const std::string cmd = c.str();
   const int status = std::system(cmd.c_str());
   return WIFEXITED(status) ? WEXITSTATUS(status) : 128;
 }
 
-std::string LastError() {
-  std::ifstream in(::testing::TempDir() + "/err.txt");
+std::string LastError(const dlmsim::testing::ScratchDir& dir) {
+  std::ifstream in(dir / "err.txt");
   std::stringstream ss;
   ss << in.rdbuf();
   return ss.str();
 }
 
 TEST(TraceReplayTest, BadTracesExitTwoNamingRowAndColumn) {
-  const std::string dir = std::filesystem::path(::testing::TempDir() + "/bad_traces").lexically_normal().string();
-  std::filesystem::create_directories(dir);
+  const dlmsim::testing::ScratchDir scratch("bad_traces");
+  const std::string& dir = scratch.path();
   const std::string header = "t,theta_h,dtheta_h,phi_h,dphi_h,mz_h,ql0,ql1,ql2,ql3,qr0,qr1,qr2,qr3,u_s,u_y,u_a\n";
   const std::string good = "0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0\n";
   struct Case {
@@ -110,19 +113,17 @@ TEST(TraceReplayTest, BadTracesExitTwoNamingRowAndColumn) {
       {"header", "t,theta_h\n" + good, ":1:", "column"},
   };
   for (const auto& c : cases) {
-    const std::string path = dir + "/" + c.name + ".csv";
-    std::ofstream(path) << c.body;
-    EXPECT_EQ(RunCli("run " + dlmsim::testing::SourceDir() + "/scenarios/station_keeping.yaml --quiet --out " + dir +
-                     "/out --pilot " + path),
+    const std::string path = scratch.Write(c.name + ".csv", c.body);
+    EXPECT_EQ(RunCli(scratch, "run " + dlmsim::testing::SourceDir() + "/scenarios/station_keeping.yaml --quiet --out " +
+                                  dir + "/out --pilot " + path),
               2)
         << c.name;
-    EXPECT_THAT(LastError(), HasSubstr(path + c.expect_line)) << c.name;
-    EXPECT_THAT(LastError(), HasSubstr(c.expect_column)) << c.name;
-    EXPECT_EQ(RunCli("validate " + path), 2) << c.name;
+    EXPECT_THAT(LastError(scratch), HasSubstr(path + c.expect_line)) << c.name;
+    EXPECT_THAT(LastError(scratch), HasSubstr(c.expect_column)) << c.name;
+    EXPECT_EQ(RunCli(scratch, "validate " + path), 2) << c.name;
   }
-  const std::string empty = dir + "/empty.csv";
-  std::ofstream(empty).flush();
-  EXPECT_EQ(RunCli("validate " + empty), 2);
+  const std::string empty = scratch.Write("empty.csv", "");
+  EXPECT_EQ(RunCli(scratch, "validate " + empty), 2);
 }
 
 }  // namespace
