@@ -4,7 +4,9 @@
 # right edge by 2 cm, so the first push jams the box's far right corner on it. With moment
 # feedback on (contact-only, as the paper's operator asked for it) the pilot's one-hand probe
 # feels which side is held and it nudges the box off the rail before slotting on
-# (pilots/box_slot.yaml). The ablation without moment feedback: box_slot_stuck_no_moment.yaml.
+# (pilots/box_slot.yaml). Graded as destination 1 and on feedback_fidelity: the felt moment
+# must follow the true one (the probe straightens the arm onto its elbow stop, which the
+# estimator weights out). The ablation without moment feedback: box_slot_stuck_no_moment.yaml.
 name: box_slot_stuck
 description: Slot the 10.5 kg box past a hidden obstacle that catches its far right corner.
 task: box_slot
@@ -22,3 +24,4 @@ world:
     pose: [1.0, -0.16, 0.0]
 grading:
   upright_pitch_rad: 0.6
+  fidelity: true

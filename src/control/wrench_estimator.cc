@@ -1,5 +1,6 @@
 #include "control/wrench_estimator.h"
 
+#include <algorithm>
 #include <cmath>
 #include <vector>
 
@@ -8,15 +9,26 @@
 
 namespace dlmsim::control {
 
-Eigen::Vector3d EstimateHandForce(const RobotModel& model, const PinvParams& pinv, int side, const ArmVector& q,
+Eigen::Vector3d EstimateHandForce(const RobotModel& model, const WrenchEstimatorParams& p, int side, const ArmVector& q,
                                   const ArmVector& tau_measured_nm, const Eigen::Vector3d& gravity_torso,
                                   double lambda) {
   if (lambda == 0.0) return Eigen::Vector3d::Zero();  // no contact: no estimate (and no NaN leaks)
   const ArmVector g = model.ArmGravity(side, q, gravity_torso);
+  const ArmChain& chain = model.arm(side);
+  ArmJacobian j = model.HandJacobian(side, q);
   Eigen::Matrix<double, kArmJoints, 1> residual;
-  for (int k = 0; k < kArmJoints; ++k) residual(k) = g[k] - tau_measured_nm[k];  // = Jᵀ F_env
+  for (int k = 0; k < kArmJoints; ++k) {
+    residual(k) = g[k] - tau_measured_nm[k];  // = Jᵀ F_env, plus a stop's torque on its stop
+    // Weighted least squares min ‖W (Jᵀ F − r)‖: F = ((J W)ᵀ)⁺ W r. A straight arm pushed
+    // along itself rests on its elbow stop; unweighted, the stop's torque came out through
+    // the singular direction of (Jᵀ)⁺ as a hand force of hundreds of newtons.
+    const double room_rad = std::min(chain.upper_rad[k] - q[k], q[k] - chain.lower_rad[k]);
+    const double w = p.stop_band_rad > 0.0 ? std::clamp(room_rad / p.stop_band_rad, 0.0, 1.0) : 1.0;
+    j.col(k) *= w;
+    residual(k) *= w;
+  }
   // Eq. 25's λ (J_aᵀ)⁺ τ, with the environment-on-hand sign (see the header).
-  return lambda * (DampedPseudoInverse(model.HandJacobian(side, q), pinv).transpose() * residual);
+  return lambda * (DampedPseudoInverse(j, p.pinv).transpose() * residual);
 }
 
 WrenchEstimator::WrenchEstimator(const RobotModel& model, const WrenchEstimatorParams& p) : model_(model), p_(p) {
@@ -59,7 +71,7 @@ void WrenchEstimator::Update(const RobotSensors& s, const std::array<double, kAr
       axle_root_ + (b.body_mass_kg * model_.BodyCom(s.arm_q_rad) + wheel_com_root_) / b.total_mass_kg;
   moment_.setZero();
   for (int a = 0; a < kArms; ++a) {
-    f_torso_[a] = EstimateHandForce(model_, p_.pinv, a, s.arm_q_rad[a], s.arm_torque_nm[a], g_torso, lambda[a]);
+    f_torso_[a] = EstimateHandForce(model_, p_, a, s.arm_q_rad[a], s.arm_torque_nm[a], g_torso, lambda[a]);
     f_heading_[a] = torso_to_heading * f_torso_[a];
     const Eigen::Vector3d hand_root = model_.root_to_torso() * model_.HandPosition(a, s.arm_q_rad[a]);
     r_heading_[a] = root_to_heading * (hand_root - com_root);

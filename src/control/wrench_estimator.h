@@ -34,10 +34,14 @@ namespace dlmsim::control {
 
 struct WrenchEstimatorParams {
   PinvParams pinv;  // (Jᵀ)⁺ = (J⁺)ᵀ, exact away from the straight-arm singularity
+  // A joint on its stop (URDF limits) carries the stop's torque, which no motor measures and
+  // Jᵀ F cannot tell from a contact's; over the last stop_band_rad before either stop the
+  // joint's row is weighted out of the least-squares fit (0 on the stop).
+  double stop_band_rad = 0.02;
 };
 
 // One hand: F̂ (environment on hand, torso frame) from the joint torques.
-Eigen::Vector3d EstimateHandForce(const RobotModel& model, const PinvParams& pinv, int side, const ArmVector& q,
+Eigen::Vector3d EstimateHandForce(const RobotModel& model, const WrenchEstimatorParams& p, int side, const ArmVector& q,
                                   const ArmVector& tau_measured_nm, const Eigen::Vector3d& gravity_torso,
                                   double lambda);
 

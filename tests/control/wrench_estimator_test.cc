@@ -41,7 +41,7 @@ class WrenchEstimatorTest : public ::testing::Test {
   }
 
   RobotModel model_ = RobotModel::FromUrdfFile(dlmsim::testing::UrdfPath());
-  PinvParams pinv_;
+  WrenchEstimatorParams params_;
   std::mt19937 rng_{33};
 };
 
@@ -53,11 +53,38 @@ TEST_F(WrenchEstimatorTest, RecoversAKnownHandForceWhenInContactOnly) {
       const ArmVector q = RandomBentPose(side);
       const Eigen::Vector3d f_env(f(rng_), f(rng_), f(rng_));
       const ArmVector tau = StaticTorques(side, q, f_env, g_torso);
-      EXPECT_LT((EstimateHandForce(model_, pinv_, side, q, tau, g_torso, 1.0) - f_env).norm(), 1e-6);
-      EXPECT_EQ(EstimateHandForce(model_, pinv_, side, q, tau, g_torso, 0.0), Eigen::Vector3d::Zero());
-      EXPECT_LT((EstimateHandForce(model_, pinv_, side, q, tau, g_torso, 0.5) - 0.5 * f_env).norm(), 1e-6);
+      EXPECT_LT((EstimateHandForce(model_, params_, side, q, tau, g_torso, 1.0) - f_env).norm(), 1e-6);
+      EXPECT_EQ(EstimateHandForce(model_, params_, side, q, tau, g_torso, 0.0), Eigen::Vector3d::Zero());
+      EXPECT_LT((EstimateHandForce(model_, params_, side, q, tau, g_torso, 0.5) - 0.5 * f_env).norm(), 1e-6);
     }
   }
+}
+
+// A straight arm pushed along itself rests on its elbow stop (the stuck-box probe reaches
+// past the arm's length). The stop's torque is in the elbow's measured residual but is no
+// contact: weighted out, the estimate explains the shoulders' torques and stays the size of
+// the push; left in, it came out through (Jᵀ)⁺'s singular direction as a force of hundreds
+// of newtons (before this weighting the stuck-box run's moment estimate correlated r = −0.59
+// with the truth).
+TEST_F(WrenchEstimatorTest, AJointOnItsStopIsLeftOutOfTheFit) {
+  const int side = 1;
+  const ArmChain& c = model_.arm(side);
+  const ArmVector q = {0.25, 0.03, -0.45, c.upper_rad[3] + 0.013};  // the probe's pose, elbow past its stop
+  const Eigen::Vector3d g_torso = GravityInTorso(model_, 0.06, 0.0);
+  const Eigen::Vector3d f_env(-40.0, 0.0, 0.0);  // the box pushing the hand back
+  ArmVector tau = StaticTorques(side, q, f_env, g_torso);
+  tau[3] += 3.4;  // the stop takes part of the elbow's load
+  const Eigen::Vector3d f_hat = EstimateHandForce(model_, params_, side, q, tau, g_torso, 1.0);
+  EXPECT_LT(f_hat.norm(), 1.2 * f_env.norm()) << f_hat.transpose();
+  const ArmColumn jt_err = model_.HandJacobian(side, q).transpose() * (f_hat - f_env);
+  for (int k = 0; k < 3; ++k) EXPECT_NEAR(jt_err(k), 0.0, 0.05 * 40.0 * 0.5) << "shoulder joint " << k;
+  WrenchEstimatorParams unweighted = params_;
+  unweighted.stop_band_rad = 0.0;
+  EXPECT_GT(EstimateHandForce(model_, unweighted, side, q, tau, g_torso, 1.0).norm(), 3.0 * f_env.norm());
+  // Away from the stops the weighting changes nothing (the bent poses above are exact).
+  const ArmVector bent = {0.25, 0.03, -0.45, -1.0};
+  const ArmVector tau_bent = StaticTorques(side, bent, f_env, g_torso);
+  EXPECT_LT((EstimateHandForce(model_, params_, side, bent, tau_bent, g_torso, 1.0) - f_env).norm(), 1e-6);
 }
 
 TEST_F(WrenchEstimatorTest, PushingABoxForwardGivesANegativeSagittalForce) {

@@ -95,6 +95,9 @@ TEST(StuckBoxTest, FeelingTheMomentFreesTheBox) {
   EXPECT_FALSE(off.error) << off.error_reason;
   EXPECT_EQ(on.verdict.verdict, "pass") << Failing(on);
   EXPECT_GT(Metric(on, "peak_haptic_moment_nm"), 1.0);
+  // What the pilot felt is the box's true moment on the hands (the criterion: r ≥ 0.8, hand-force
+  // error ≤ 20 % RMS), not an artefact of the probe's straight arm.
+  EXPECT_TRUE(Crit(on, "feedback_fidelity").pass) << Crit(on, "feedback_fidelity").reason;
   EXPECT_FALSE(Crit(off, "box_in_slot").pass);
   EXPECT_TRUE(Crit(off, "robot_upright").pass);
   EXPECT_EQ(Metric(off, "peak_haptic_moment_nm"), 0.0);
