@@ -60,10 +60,14 @@ dlmsim_test(arm_physics_test SOURCES control/arm_physics_test.cc LIBS dlmsim_con
 dlmsim_test(trace_test SOURCES pilot/trace_test.cc LIBS dlmsim_pilot)
 dlmsim_test(box_behaviours_test SOURCES pilot/box_behaviours_test.cc LIBS dlmsim_pilot dlmsim_control)
 
-# The models must pass MuJoCo's own checker and urdfdom's.
+# The models must pass MuJoCo's own checker and urdfdom's. testxml saves and reloads the
+# model as ./_tempfile_.xml, so each runs in a directory of its own (ctest -j2 ran two in
+# one directory, each reading the other's file).
 foreach(f satyrr scene_box scene_carry hmi)
+  set(testxml_dir ${CMAKE_CURRENT_BINARY_DIR}/testxml/${f})
+  file(MAKE_DIRECTORY ${testxml_dir})
   add_test(NAME mujoco_testxml_${f} COMMAND mujoco-testxml ${DLMSIM_MODEL_DIR}/${f}.xml
-    WORKING_DIRECTORY ${DLMSIM_MODEL_DIR})
+    WORKING_DIRECTORY ${testxml_dir})
   set_tests_properties(mujoco_testxml_${f} PROPERTIES LABELS unit FAIL_REGULAR_EXPRESSION "[Ee]rror")
 endforeach()
 add_test(NAME check_urdf COMMAND check_urdf ${DLMSIM_URDF})
