@@ -22,6 +22,17 @@
 #    The paper's operator lifted the box; here the hands' friction (0.3) caps the lift at
 #    ≈ 10 N, which cannot free a corner caught on a fixed obstacle (docs/stuck_box_notes.md),
 #    so the informed strategy is the sideways nudge.
+# A box caught at the bay's mouth (human variability puts it there misaligned: shifted
+# sideways or turned, a front corner or edge on a side wall's open end):
+#  - stall: pushing in π_s(D) the box has not moved for 1 s while the robot pitches beyond
+#    0.2 rad (push_stroke stall_pitch_rad; no push that moved a box needed more than 0.17) —
+#    the robot leans further and further on a box that will not give, and falls when it does;
+#    so the stroke ends jammed;
+#  - caught: the jam is at the mouth, a side wall's end touching the box (box_caught);
+#  - free it: back off, turn a quarter turn in π_y(D) toward the box's side on the caught side
+#    (back to π_y(P): the torso's reach re-centres on the new heading, Eq. 12), line up on
+#    that side face, nudge the box sideways until that wall's end is 2 cm clear of it, back
+#    away, turn back, and line up behind it again.
 # Without a jam the stuck-box phases never run; the jam's only other effect is that a jam near
 # the bay ends the stroke sooner (in box_slot_d2_5kg: seated at the same 131.6 s, peak pitch
 # 0.23 rad instead of 0.32; the other five box_slot logs are bit-identical).
@@ -42,9 +53,12 @@ phases:
              ki_lean: 0.3, lift_m: 0.08, lean_ff_rad: 0.03, max_lean_rad: 0.15, min_lean_rad: 0.0,
              stroke_m: 0.6, turn_stroke_m: 0.15, turn_tol_rad: 0.03, max_drift_m: 0.04, max_rel_rad: 0.1,
              steer_lead: 0.0, yaw_gain_per_s: 0.0, centre_rate_per_s: 1.0, max_shift_m: 0.04,
-             lookahead_m: 1.5, pre_slot_m: 0.5, min_ahead_m: 0.3, jam_margin_rad: 0.015, jam_s: 2}
+             lookahead_m: 1.5, pre_slot_m: 0.5, min_ahead_m: 0.3, jam_margin_rad: 0.015, jam_s: 2,
+             stall_pitch_rad: 0.2, stall_s: 1.0}
     branches:
       - {when: {box_seated_m: 0.012, box_seated_yaw_rad: 0.05, box_still_s: 0.5}, next: done}
+      - {when: {behaviour_jammed: true, box_caught: right, caught_within_m: 0.015}, next: caught_right_ease}
+      - {when: {behaviour_jammed: true, box_caught: left, caught_within_m: 0.015}, next: caught_left_ease}
       - {when: {behaviour_jammed: true, box_off_seat_m: 0.5}, next: probe_right}
       - {when: {behaviour_jammed: true}, next: release}
     until: {behaviour_done: true}
@@ -146,6 +160,110 @@ phases:
              align_tol_rad: 0.02, pre_slot_m: 0.5, min_ahead_m: 0.3, done_gap_m: 0.03, mind_reach: true}
     until: {behaviour_done: true, timeout_s: 40}
     next: push
+  - name: caught_right_ease
+    behaviour: back_off
+    modes: {s: D}
+    params: {ease_s: 0.6, retract_s: 0.5, retract: 0.9, speed_m_s: 0.0, hand_spread_m: -0.09, hand_down_m: 0.55}
+    until: {elapsed_s: 1.1}
+  - name: caught_right_back
+    behaviour: back_off
+    modes: {s: P}
+    params: {hand_spread_m: -0.09, hand_down_m: 0.55}
+    until: {box_gap_above_m: 0.45, timeout_s: 10}
+  - name: caught_right_turn
+    behaviour: turn
+    modes: {y: D}
+    params: {angle_deg: 90, rate_rad_s: 0.5, brake_rad_s2: 0.5}
+    until: {turned_deg: 87, yaw_rate_below: 0.1, timeout_s: 15}
+  - name: caught_right_settle
+    behaviour: hold
+    modes: {y: P}
+    until: {elapsed_s: 1.5}
+  - name: caught_right_line_up
+    behaviour: line_up
+    modes: {s: P, y: P, a: P}
+    params: {hand_spread_m: -0.09, hand_down_m: 0.55, face: right, standoff_m: 0.5, turn_tol_rad: 0.03, steer_lead: 0.3, yaw_gain_per_s: 1.0,
+             tol_m: 0.02, align_tol_rad: 0.1, done_gap_m: 0.03, mind_reach: true}
+    until: {behaviour_done: true, timeout_s: 40}
+  - name: caught_right_nudge
+    behaviour: nudge
+    modes: {s: D}
+    params: {hand_spread_m: -0.09, hand_down_m: 0.55, face: right, speed_m_s: 0.05, moved_m: 0.05, stuck_s: 4,
+             bay_clear_m: 0.02, max_moved_m: 0.35,
+             ramp_rad_s: 0.004, k_lean: 0.6, ki_lean: 0.3, lean_ff_rad: 0.03, max_lean_rad: 0.15, min_lean_rad: 0.0}
+    until: {behaviour_done: true}
+  - name: caught_right_release
+    behaviour: back_off
+    modes: {s: D}
+    params: {ease_s: 0.6, retract_s: 0.5, retract: 0.9, speed_m_s: 0.0, hand_spread_m: -0.09, hand_down_m: 0.55}
+    until: {elapsed_s: 1.1}
+  - name: caught_right_away
+    behaviour: back_off
+    modes: {s: P}
+    params: {hand_spread_m: -0.09, hand_down_m: 0.55}
+    until: {box_gap_above_m: 0.45, timeout_s: 10}
+  - name: caught_right_turn_back
+    behaviour: turn
+    modes: {y: D}
+    params: {angle_deg: -90, rate_rad_s: 0.5, brake_rad_s2: 0.5}
+    until: {turned_deg: 87, yaw_rate_below: 0.1, timeout_s: 15}
+  - name: caught_right_settle_back
+    behaviour: hold
+    modes: {y: P}
+    until: {elapsed_s: 1.5}
+    next: back_off
+  - name: caught_left_ease
+    behaviour: back_off
+    modes: {s: D}
+    params: {ease_s: 0.6, retract_s: 0.5, retract: 0.9, speed_m_s: 0.0, hand_spread_m: -0.09, hand_down_m: 0.55}
+    until: {elapsed_s: 1.1}
+  - name: caught_left_back
+    behaviour: back_off
+    modes: {s: P}
+    params: {hand_spread_m: -0.09, hand_down_m: 0.55}
+    until: {box_gap_above_m: 0.45, timeout_s: 10}
+  - name: caught_left_turn
+    behaviour: turn
+    modes: {y: D}
+    params: {angle_deg: -90, rate_rad_s: 0.5, brake_rad_s2: 0.5}
+    until: {turned_deg: 87, yaw_rate_below: 0.1, timeout_s: 15}
+  - name: caught_left_settle
+    behaviour: hold
+    modes: {y: P}
+    until: {elapsed_s: 1.5}
+  - name: caught_left_line_up
+    behaviour: line_up
+    modes: {s: P, y: P, a: P}
+    params: {hand_spread_m: -0.09, hand_down_m: 0.55, face: left, standoff_m: 0.5, turn_tol_rad: 0.03, steer_lead: 0.3, yaw_gain_per_s: 1.0,
+             tol_m: 0.02, align_tol_rad: 0.1, done_gap_m: 0.03, mind_reach: true}
+    until: {behaviour_done: true, timeout_s: 40}
+  - name: caught_left_nudge
+    behaviour: nudge
+    modes: {s: D}
+    params: {hand_spread_m: -0.09, hand_down_m: 0.55, face: left, speed_m_s: 0.05, moved_m: 0.05, stuck_s: 4,
+             bay_clear_m: 0.02, max_moved_m: 0.35,
+             ramp_rad_s: 0.004, k_lean: 0.6, ki_lean: 0.3, lean_ff_rad: 0.03, max_lean_rad: 0.15, min_lean_rad: 0.0}
+    until: {behaviour_done: true}
+  - name: caught_left_release
+    behaviour: back_off
+    modes: {s: D}
+    params: {ease_s: 0.6, retract_s: 0.5, retract: 0.9, speed_m_s: 0.0, hand_spread_m: -0.09, hand_down_m: 0.55}
+    until: {elapsed_s: 1.1}
+  - name: caught_left_away
+    behaviour: back_off
+    modes: {s: P}
+    params: {hand_spread_m: -0.09, hand_down_m: 0.55}
+    until: {box_gap_above_m: 0.45, timeout_s: 10}
+  - name: caught_left_turn_back
+    behaviour: turn
+    modes: {y: D}
+    params: {angle_deg: 90, rate_rad_s: 0.5, brake_rad_s2: 0.5}
+    until: {turned_deg: 87, yaw_rate_below: 0.1, timeout_s: 15}
+  - name: caught_left_settle_back
+    behaviour: hold
+    modes: {y: P}
+    until: {elapsed_s: 1.5}
+    next: back_off
   - name: release
     behaviour: back_off
     modes: {s: D}

@@ -328,10 +328,13 @@ void PushStroke::Declare(Schema* k, PushStroke* b) {
   k->Number("params.steer_lead", &b->steer_lead_, 0.0, 2.0);
   k->Number("params.jam_margin_rad", &b->jam_margin_rad_, 0.0, 0.3);
   k->Number("params.jam_s", &b->jam_s_, 0.0, 60.0);
+  k->Number("params.stall_pitch_rad", &b->stall_pitch_rad_, 0.0, 1.0);
+  k->Number("params.stall_s", &b->stall_s_, 0.0, 60.0);
 }
 
 void PushStroke::Start(const Observation& o) {
   jammed_ = false;
+  stalled_ = false;
   start_s_ = o.time_s;
   lean_.Start(o.time_s);
   yaw_cmd_ = o.self.phi_h_rad;
@@ -409,10 +412,18 @@ void PushStroke::Act(const Observation& o, double, Intent* in) {
     jammed_ = sliding_lean_rad_ >= 0.0 && o.time_s - std::max(last_sliding_s_, start_s_) >= jam_s_ &&
               o.self.theta_h_rad > sliding_lean_rad_ + jam_margin_rad_;
   }
+  // Stalled: the robot pitches further than any push that moved a box needed, and the box
+  // does not move — stop before it gives and the robot, leaning on it, falls after it.
+  if (stall_pitch_rad_ > 0.0) {
+    if (o.box_speed_m_s >= kStuckSpeedMS) last_moving_s_ = o.time_s;
+    stalled_ = stalled_ || (o.time_s - std::max(last_moving_s_, start_s_) >= stall_s_ &&
+                            std::abs(o.robot_pitch_rad) > stall_pitch_rad_);
+    jammed_ = jammed_ || stalled_;
+  }
   const bool stuck = stuck_s_ > 0.0 && lean_.stalled_s(o.time_s) > stuck_s_;
   // The robot tips further than any push needs (it leans on a box that will not give).
   const bool tipping = std::abs(o.robot_pitch_rad) > tip_rad_;
-  done_ = done_ || far || turned || needs_turn || askew || drifted || stuck || tipping;
+  done_ = done_ || far || turned || needs_turn || askew || drifted || stuck || tipping || stalled_;
 }
 
 void BackOff::Declare(Schema* k, BackOff* b) {
@@ -508,6 +519,10 @@ void Nudge::Declare(Schema* k, Nudge* b) {
   k->Number("params.k_y", &b->k_y_, 0.1, 10.0);
   k->Number("params.yaw_gain_per_s", &b->yaw_gain_per_s_, 0.0, 50.0);
   k->Number("params.steer_lead", &b->steer_lead_, 0.0, 2.0);
+  k->Number("params.bay_clear_m", &b->bay_clear_m_, -1.0, 1.0);
+  k->Number("params.max_moved_m", &b->max_moved_m_, 0.0, 5.0);
+  k->Number("params.bay_half_width_m", &b->bay_.half_width_m, 0.0, 5.0);
+  k->Number("params.bay_mouth_m", &b->bay_.mouth_m, 0.0, 5.0);
 }
 
 void Nudge::Start(const Observation& o) {
@@ -526,7 +541,11 @@ void Nudge::Act(const Observation& o, double, Intent* in) {
   lean_.Act(o, speed_m_s_, dt, in);
   posture_.Apply(0.0, 0.0, 1.0, in);
   const bool stuck = stuck_s_ > 0.0 && lean_.stalled_s(o.time_s) > stuck_s_;
-  done_ = done_ || stuck || std::hypot(o.box.x_m - box_x0_, o.box.y_m - box_y0_) >= moved_m_;
+  const double moved = std::hypot(o.box.x_m - box_x0_, o.box.y_m - box_y0_);
+  // Caught at the mouth on the side pushed: on until that wall's end is clear of the box.
+  const int side = face_ == BoxFace::kLeft ? 1 : -1;
+  const bool clear = bay_clear_m_ < 0.0 || face_ == BoxFace::kBack || CaughtAtMouth(o, bay_, side, 0.0) < -bay_clear_m_;
+  done_ = done_ || stuck || (moved >= moved_m_ && clear) || moved >= max_moved_m_;
 }
 
 }  // namespace dlmsim::pilot

@@ -150,14 +150,19 @@ class PushStroke final : public Behaviour {
   // With jam_margin_rad set: the box has not moved for jam_s while the pilot leans more
   // than jam_margin_rad beyond the most it has leant while this box was sliding (its own
   // lean, felt; remembered across strokes) — pushing harder than it takes to move this box,
-  // and it does not move: something holds it.
+  // and it does not move: something holds it. With stall_pitch_rad set, also when the box
+  // has not moved for stall_s with the robot pitched beyond stall_pitch_rad (seen).
   bool Jammed() const override { return jammed_; }
 
  private:
   PushPosture posture_;
   PushLean lean_;
   double jam_margin_rad_ = 0.0, jam_s_ = 2.0, sliding_lean_rad_ = -1.0, last_sliding_s_ = -1e9, start_s_ = 0.0;
-  bool jammed_ = false;
+  // With stall_pitch_rad set, also jammed (and the stroke over) once the box has not moved
+  // for stall_s while the robot pitches beyond stall_pitch_rad: in π_s(D) against a box that
+  // will not give the robot leans on it further and further, and falls when it gives.
+  double stall_pitch_rad_ = 0.0, stall_s_ = 1.0, last_moving_s_ = -1e9;
+  bool jammed_ = false, stalled_ = false;
   double speed_m_s_ = 0.15, final_speed_m_s_ = 0.06, slow_within_m_ = 0.6, lookahead_m_ = 0.8;
   double pre_slot_m_ = 0.0, min_ahead_m_ = 0.15;
   double stroke_m_ = 0.5, turn_stroke_m_ = 0.08, turn_tol_rad_ = 0.05, max_rel_rad_ = 0.14, max_drift_m_ = 0.05,
@@ -228,7 +233,8 @@ class ProbePush final : public Behaviour {
 // face, hands centred, the lean found by feel as in a push stroke (PushLean) for a slow box
 // speed. Done once the box has moved moved_m, or it has not moved for stuck_s at full lean.
 // The stuck-box pilot uses it on the side of a box whose held corner it has felt, to move
-// the box off the obstacle before pushing on.
+// the box off the obstacle before pushing on, and on the side of a box caught at the bay's
+// mouth, to move it clear of the wall's end.
 class Nudge final : public Behaviour {
  public:
   static void Declare(Schema* k, Nudge* b);
@@ -242,6 +248,11 @@ class Nudge final : public Behaviour {
   std::string face_name_ = "right";
   BoxFace face_ = BoxFace::kRight;
   double speed_m_s_ = 0.05, moved_m_ = 0.06, stuck_s_ = 4.0, k_y_ = 1.5, yaw_gain_per_s_ = 1.0, steer_lead_ = 0.3;
+  // With bay_clear_m set, a box caught at the bay's mouth is nudged on past moved_m until the
+  // end of the side wall on the pushed side is bay_clear_m clear of it (CaughtAtMouth), at
+  // most max_moved_m in all.
+  BayView bay_;
+  double bay_clear_m_ = -1.0, max_moved_m_ = 5.0;
   double yaw_cmd_ = 0.0, last_t_ = 0.0, box_x0_ = 0.0, box_y0_ = 0.0;
   bool done_ = false;
 };

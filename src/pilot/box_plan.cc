@@ -82,6 +82,21 @@ double HandOffset(const Observation& o) {
   return -ny * (mx - cx) + nx * (my - cy);
 }
 
+double CaughtAtMouth(const Observation& o, const BayView& bay, int side, double within_m) {
+  const SlotView v = BoxInSlotFrame(o);
+  const double c = std::cos(v.yaw_err_rad), s = std::sin(v.yaw_err_rad);
+  // The side wall's open end: a face across the wall at the mouth, from the bay's inner
+  // width outward. Its distance to the box's footprint (box frame, zero inside).
+  double dist = 1e9;
+  for (int k = 0; k <= 2; ++k) {
+    const double px = -bay.mouth_m - v.along_m, py = side * (bay.half_width_m + 0.5 * k * bay.wall_m) - v.lateral_m;
+    const double bx = c * px + s * py, by = -s * px + c * py;
+    dist = std::min(
+        dist, std::hypot(std::max(0.0, std::abs(bx) - o.box_half_x_m), std::max(0.0, std::abs(by) - o.box_half_y_m)));
+  }
+  return within_m - dist;
+}
+
 bool SeenSeated(const Observation& o, double tol_m, double yaw_tol_rad) {
   const SlotView v = BoxInSlotFrame(o);
   return std::hypot(v.along_m, v.lateral_m) < tol_m && std::abs(v.yaw_err_rad) < yaw_tol_rad;

@@ -47,6 +47,20 @@ double FaceGap(const Observation& o, BoxFace face);
 // (left of the push direction positive), m.
 double HandOffset(const Observation& o);
 
+// The bay as the pilot sees it: its inner half-width, how far its mouth (the side walls'
+// open ends) lies before the seat, and the side walls' thickness, m.
+struct BayView {
+  double half_width_m = 0.19;
+  double mouth_m = 0.22;
+  double wall_m = 0.04;
+};
+
+// Whether the box is caught at the bay's mouth on one side (side +1: left of the slot axis,
+// −1: right): within_m less the distance from that side wall's open end to the box's
+// footprint, m — positive when the box touches (or nearly touches) the wall's end, which
+// then holds it against a push into the bay.
+double CaughtAtMouth(const Observation& o, const BayView& bay, int side, double within_m);
+
 // The pilot's own judgement that the box is home: centre within tol_m of the seat, heading
 // within yaw_tol_rad of the slot's.
 bool SeenSeated(const Observation& o, double tol_m, double yaw_tol_rad);

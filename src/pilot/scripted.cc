@@ -32,6 +32,10 @@ void DeclareUntil(Schema* k, const std::string& p, Until* u) {
   k->Number(p + ".moment_above_nm", &u->moment_above_nm, 0.0, 1e3);
   k->Number(p + ".box_moved_m", &u->box_moved_m, 0.0, 1e3);
   k->Number(p + ".box_off_seat_m", &u->box_off_seat_m, 0.0, 1e3);
+  k->Enum(p + ".box_caught", &u->box_caught, {"left", "right"});
+  k->Number(p + ".caught_within_m", &u->caught_within_m, 0.0, 1.0);
+  k->Number(p + ".bay_half_width_m", &u->bay_half_width_m, 0.0, 5.0);
+  k->Number(p + ".bay_mouth_m", &u->bay_mouth_m, 0.0, 5.0);
   k->Bool(p + ".behaviour_done", &u->behaviour_done);
   k->Bool(p + ".behaviour_jammed", &u->behaviour_jammed);
   k->Bool(p + ".latched", &u->latched_value);
@@ -39,8 +43,10 @@ void DeclareUntil(Schema* k, const std::string& p, Until* u) {
 }
 
 // `latched` is a three-way condition (closed, open, or not asked): set only when present.
-void ReadLatched(const YAML::Node& cond, Until* u) {
+// Likewise `box_caught` names a side, resolved once here.
+void ResolveConditions(const YAML::Node& cond, Until* u) {
   if (cond && cond.IsMap() && cond["latched"]) u->latched = u->latched_value ? 1 : 0;
+  u->box_caught_side = u->box_caught == "left" ? 1 : (u->box_caught == "right" ? -1 : 0);
 }
 
 }  // namespace
@@ -81,7 +87,7 @@ PilotSpec LoadPilotFile(const std::string& path) {
     k.String("next", &p.next);
     DeclareUntil(&k, "until", &p.until);
     k.ApplyDocument(ph, path, {"params", "branches"});  // params are the behaviour's to check
-    ReadLatched(ph["until"], &p.until);
+    ResolveConditions(ph["until"], &p.until);
     const YAML::Node params = ph["params"];
     if (const YAML::Node branches = ph["branches"]) {
       if (!branches.IsSequence())
@@ -92,7 +98,7 @@ PilotSpec LoadPilotFile(const std::string& path) {
         DeclareUntil(&bk, "when", &br.when);
         bk.String("next", &br.next);
         bk.ApplyDocument(b, path);
-        ReadLatched(b["when"], &br.when);
+        ResolveConditions(b["when"], &br.when);
         if (br.next.empty()) throw InputError(Where(path, b) + ": branches: next: missing (expected a phase name)");
         p.branches.push_back(br);
       }
@@ -180,6 +186,8 @@ bool ScriptedPilot::Holds(const Until& u, const Observation& obs) const {
     const SlotView v = BoxInSlotFrame(obs);
     return std::hypot(v.along_m, v.lateral_m) > u.box_off_seat_m;
   }());
+  check(u.box_caught_side != 0,
+        CaughtAtMouth(obs, {u.bay_half_width_m, u.bay_mouth_m, 0.04}, u.box_caught_side, u.caught_within_m) > 0.0);
   check(u.box_moved_m >= 0.0, std::hypot(obs.box.x_m - box_start_x_, obs.box.y_m - box_start_y_) >= u.box_moved_m);
   check(u.behaviour_done, behaviours_[phase_]->Done());
   check(u.behaviour_jammed, behaviours_[phase_]->Jammed());

@@ -45,6 +45,14 @@ struct Until {
   bool behaviour_done = false;       // the behaviour says its job is done (e.g. a push stroke ended)
   bool behaviour_jammed = false;     // the behaviour feels its push blocked (a push stroke's jam)
   double timeout_s = -1.0;           // ends the phase whatever the rest say
+  // The box is caught at the bay's mouth on this side ("left" or "right" of the slot's axis;
+  // empty: not asked): that side wall's open end is within caught_within_m of the box
+  // (CaughtAtMouth; the bay bay_half_width_m wide each side, its mouth bay_mouth_m before
+  // the seat).
+  std::string box_caught;
+  int box_caught_side = 0;  // resolved from box_caught: +1 left, −1 right, 0 not set
+  double caught_within_m = 0.02;
+  double bay_half_width_m = 0.19, bay_mouth_m = 0.22;
 };
 
 // The behaviour interface: targets for the operator's lean, torso yaw and arms.

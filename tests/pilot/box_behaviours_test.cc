@@ -124,6 +124,28 @@ TEST(BoxPlanTest, SideFacesForANudge) {
   EXPECT_EQ(BoxFaceNamed("back"), BoxFace::kBack);
 }
 
+TEST(BoxPlanTest, CaughtAtTheBaysMouth) {
+  // Slot at the origin facing +x: the bay is 0.38 m wide, its mouth 0.22 m before the seat.
+  // A box centred on the axis with its front face at the mouth touches neither wall's end
+  // (4 cm each side); shifted 0.2 m right, its front face presses on the right wall's end.
+  Observation o = View(-0.42, 0.0, 0.0);
+  o.slot = {0.0, 0.0, 0.0};
+  const BayView bay;
+  EXPECT_NEAR(CaughtAtMouth(o, bay, 1, 0.0), -0.04, 1e-12);
+  EXPECT_NEAR(CaughtAtMouth(o, bay, -1, 0.0), -0.04, 1e-12);
+  o.box.y_m = -0.2;
+  EXPECT_NEAR(CaughtAtMouth(o, bay, -1, 0.0), 0.0, 1e-12);
+  EXPECT_LT(CaughtAtMouth(o, bay, 1, 0.0), -0.2);
+  // Turned 28° left on the axis, its front-left corner runs into the left wall's end.
+  o.box = {-0.35, 0.0, 28.0 * kPi / 180.0};
+  EXPECT_GT(CaughtAtMouth(o, bay, 1, 0.01), 0.0);
+  EXPECT_LT(CaughtAtMouth(o, bay, -1, 0.01), 0.0);
+  // Seated, both walls' ends lie behind the box and beside it: not caught.
+  o.box = {0.0, 0.0, 0.0};
+  EXPECT_LT(CaughtAtMouth(o, bay, 1, 0.015), 0.0);
+  EXPECT_LT(CaughtAtMouth(o, bay, -1, 0.015), 0.0);
+}
+
 std::unique_ptr<Behaviour> Make(const std::string& name, const std::string& params = "{}") {
   return MakeBehaviour(name, YAML::Load(params), "test.yaml", "test.yaml:1", PilotSettings{});
 }
@@ -220,6 +242,44 @@ TEST(BoxBehaviourTest, NudgeTurnsTowardTheSideFacesNormalAndEndsOnceTheBoxMoved)
   o.time_s += 0.001;
   b->Act(o, o.time_s, &in);
   EXPECT_TRUE(b->Done());
+}
+
+TEST(BoxBehaviourTest, NudgeAtTheMouthGoesOnUntilTheWallsEndIsClear) {
+  // A box caught on the right wall's end at the mouth (slot at the origin facing +x), nudged
+  // on its right side: not done after moved_m while the wall's end still touches it, done
+  // once it is bay_clear_m clear.
+  auto b = Make("nudge", "{face: right, moved_m: 0.05, bay_clear_m: 0.02, max_moved_m: 0.35}");
+  Observation o = View(-0.42, -0.2, 0.0);
+  o.slot = {0.0, 0.0, 0.0};
+  Intent in = ActFor(b.get(), &o, 0.1);
+  o.box.y_m = -0.03;  // moved 17 cm: the box's right side 1 cm inside the wall's end
+  o.time_s += 0.001;
+  b->Act(o, o.time_s, &in);
+  EXPECT_FALSE(b->Done());
+  o.box.y_m = -0.01;  // 3 cm inside: clear
+  o.time_s += 0.001;
+  b->Act(o, o.time_s, &in);
+  EXPECT_TRUE(b->Done());
+}
+
+TEST(BoxBehaviourTest, PushStrokeStallsWhenTheRobotPitchesOnAStillBox) {
+  // The box does not move while the robot pitches 0.25 rad: with stall_pitch_rad 0.2 the
+  // stroke ends jammed after stall_s; pitched 0.15 it pushes on.
+  for (const double pitch : {0.15, 0.25}) {
+    auto b = Make("push_stroke", "{stall_pitch_rad: 0.2, stall_s: 1.0, stuck_s: 0}");
+    Observation o = View(0.7, 0.0, 0.0, 0.48, 0.0);
+    o.slot = {3.0, 0.0, 0.0};
+    o.robot_pitch_rad = pitch;
+    ActFor(b.get(), &o, 0.9);
+    EXPECT_FALSE(b->Done()) << pitch;
+    Intent in;
+    for (int i = 0; i < 200; ++i) {
+      o.time_s += 0.001;
+      b->Act(o, o.time_s, &in);
+    }
+    EXPECT_EQ(b->Done(), pitch > 0.2) << pitch;
+    EXPECT_EQ(b->Jammed(), pitch > 0.2) << pitch;
+  }
 }
 
 TEST(BoxBehaviourTest, ParametersAreChecked) {
