@@ -7,8 +7,11 @@
 #
 # A stuck box (paper Fig. 7), handled from what the pilot sees (box, slot, its hands) and feels
 # (its own lean, the haptic contact moment):
-#  - jam: pushing in π_s(D) the box has not moved for 2 s while the pilot leans 0.015 rad
-#    more than the most it has ever leant while this box slid (push_stroke jam_margin_rad),
+#  - jam: pushing in π_s(D) the box has not moved for 2 s while the pilot leans 0.03 rad
+#    more than the most it has ever leant while this box slid (push_stroke jam_margin_rad;
+#    at 0.015 a box that only paused in the first stroke, turning a little, was taken for
+#    jammed, and the probe of a box that was free tipped the robot over), or the robot
+#    pitches on it (the stall below),
 #    and the box is not yet near the bay (a jam there, at the mouth or the backrest, only
 #    ends the stroke);
 #  - probe: leaning gently (0.06 rad) it reaches the right hand 12 cm further into the face,
@@ -28,11 +31,14 @@
 #    0.2 rad (push_stroke stall_pitch_rad; no push that moved a box needed more than 0.17) —
 #    the robot leans further and further on a box that will not give, and falls when it does;
 #    so the stroke ends jammed;
+#    A jammed stroke eases off in π_s(P), not D: a wedged box that gives while the robot,
+#    pitched on it in D, eases its lean lets the robot fall after it; in P it stays up;
 #  - caught: the jam is at the mouth, a side wall's end touching the box (box_caught);
 #  - free it: back off, turn a quarter turn in π_y(D) toward the box's side on the caught side
 #    (back to π_y(P): the torso's reach re-centres on the new heading, Eq. 12), line up on
-#    that side face, nudge the box sideways until that wall's end is 2 cm clear of it, back
-#    away, turn back, and line up behind it again.
+#    that side face, nudge the box sideways (slowly: 3 cm/s, a light box runs on) until that
+#    wall's end is 1 cm clear of it, back away, turn back, and line up behind it again. Only
+#    a box not yet half into the bay is caught; past the mouth the walls guide it.
 # Without a jam the stuck-box phases never run; the jam's only other effect is that a jam near
 # the bay ends the stroke sooner (in box_slot_d2_5kg: seated at the same 131.6 s, peak pitch
 # 0.23 rad instead of 0.32; the other five box_slot logs are bit-identical).
@@ -53,14 +59,14 @@ phases:
              ki_lean: 0.3, lift_m: 0.08, lean_ff_rad: 0.03, max_lean_rad: 0.15, min_lean_rad: 0.0,
              stroke_m: 0.6, turn_stroke_m: 0.15, turn_tol_rad: 0.03, max_drift_m: 0.04, max_rel_rad: 0.1,
              steer_lead: 0.0, yaw_gain_per_s: 0.0, centre_rate_per_s: 1.0, max_shift_m: 0.04,
-             lookahead_m: 1.5, pre_slot_m: 0.5, min_ahead_m: 0.3, jam_margin_rad: 0.015, jam_s: 2,
+             lookahead_m: 1.5, pre_slot_m: 0.5, min_ahead_m: 0.3, jam_margin_rad: 0.03, jam_s: 2,
              stall_pitch_rad: 0.2, stall_s: 1.0}
     branches:
       - {when: {box_seated_m: 0.012, box_seated_yaw_rad: 0.05, box_still_s: 0.5}, next: done}
       - {when: {behaviour_jammed: true, box_caught: right, caught_within_m: 0.015}, next: caught_right_ease}
       - {when: {behaviour_jammed: true, box_caught: left, caught_within_m: 0.015}, next: caught_left_ease}
       - {when: {behaviour_jammed: true, box_off_seat_m: 0.5}, next: probe_right}
-      - {when: {behaviour_jammed: true}, next: release}
+      - {when: {behaviour_jammed: true}, next: jam_release}
     until: {behaviour_done: true}
     next: release
   - name: probe_right
@@ -162,7 +168,7 @@ phases:
     next: push
   - name: caught_right_ease
     behaviour: back_off
-    modes: {s: D}
+    modes: {s: P}
     params: {ease_s: 0.6, retract_s: 0.5, retract: 0.9, speed_m_s: 0.0, hand_spread_m: -0.09, hand_down_m: 0.55}
     until: {elapsed_s: 1.1}
   - name: caught_right_back
@@ -188,8 +194,8 @@ phases:
   - name: caught_right_nudge
     behaviour: nudge
     modes: {s: D}
-    params: {hand_spread_m: -0.09, hand_down_m: 0.55, face: right, speed_m_s: 0.05, moved_m: 0.05, stuck_s: 4,
-             bay_clear_m: 0.02, max_moved_m: 0.35,
+    params: {hand_spread_m: -0.09, hand_down_m: 0.55, face: right, speed_m_s: 0.03, moved_m: 0.05, stuck_s: 4,
+             bay_clear_m: 0.01, max_moved_m: 0.35,
              ramp_rad_s: 0.004, k_lean: 0.6, ki_lean: 0.3, lean_ff_rad: 0.03, max_lean_rad: 0.15, min_lean_rad: 0.0}
     until: {behaviour_done: true}
   - name: caught_right_release
@@ -214,7 +220,7 @@ phases:
     next: back_off
   - name: caught_left_ease
     behaviour: back_off
-    modes: {s: D}
+    modes: {s: P}
     params: {ease_s: 0.6, retract_s: 0.5, retract: 0.9, speed_m_s: 0.0, hand_spread_m: -0.09, hand_down_m: 0.55}
     until: {elapsed_s: 1.1}
   - name: caught_left_back
@@ -240,8 +246,8 @@ phases:
   - name: caught_left_nudge
     behaviour: nudge
     modes: {s: D}
-    params: {hand_spread_m: -0.09, hand_down_m: 0.55, face: left, speed_m_s: 0.05, moved_m: 0.05, stuck_s: 4,
-             bay_clear_m: 0.02, max_moved_m: 0.35,
+    params: {hand_spread_m: -0.09, hand_down_m: 0.55, face: left, speed_m_s: 0.03, moved_m: 0.05, stuck_s: 4,
+             bay_clear_m: 0.01, max_moved_m: 0.35,
              ramp_rad_s: 0.004, k_lean: 0.6, ki_lean: 0.3, lean_ff_rad: 0.03, max_lean_rad: 0.15, min_lean_rad: 0.0}
     until: {behaviour_done: true}
   - name: caught_left_release
@@ -263,6 +269,12 @@ phases:
     behaviour: hold
     modes: {y: P}
     until: {elapsed_s: 1.5}
+    next: back_off
+  - name: jam_release
+    behaviour: back_off
+    modes: {s: P}
+    params: {ease_s: 0.6, retract_s: 0.5, retract: 0.9, speed_m_s: 0.0, hand_spread_m: -0.09, hand_down_m: 0.55}
+    until: {elapsed_s: 1.1}
     next: back_off
   - name: release
     behaviour: back_off

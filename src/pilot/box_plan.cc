@@ -84,6 +84,9 @@ double HandOffset(const Observation& o) {
 
 double CaughtAtMouth(const Observation& o, const BayView& bay, int side, double within_m) {
   const SlotView v = BoxInSlotFrame(o);
+  // A box more than half into the bay is past the mouth: the walls guide it, and a jam there
+  // is its heading, not a wall's end.
+  if (v.along_m > -bay.mouth_m) return -1.0;
   const double c = std::cos(v.yaw_err_rad), s = std::sin(v.yaw_err_rad);
   // The side wall's open end: a face across the wall at the mouth, from the bay's inner
   // width outward. Its distance to the box's footprint (box frame, zero inside).

@@ -58,7 +58,7 @@ struct BayView {
 // Whether the box is caught at the bay's mouth on one side (side +1: left of the slot axis,
 // −1: right): within_m less the distance from that side wall's open end to the box's
 // footprint, m — positive when the box touches (or nearly touches) the wall's end, which
-// then holds it against a push into the bay.
+// then holds it against a push into the bay; −1 once the box's centre is past the mouth.
 double CaughtAtMouth(const Observation& o, const BayView& bay, int side, double within_m);
 
 // The pilot's own judgement that the box is home: centre within tol_m of the seat, heading

@@ -140,7 +140,9 @@ TEST(BoxPlanTest, CaughtAtTheBaysMouth) {
   o.box = {-0.35, 0.0, 28.0 * kPi / 180.0};
   EXPECT_GT(CaughtAtMouth(o, bay, 1, 0.01), 0.0);
   EXPECT_LT(CaughtAtMouth(o, bay, -1, 0.01), 0.0);
-  // Seated, both walls' ends lie behind the box and beside it: not caught.
+  // Seated, or half in and turned with a rear corner at a wall's end: past the mouth.
+  o.box = {-0.065, 0.013, -9.0 * kPi / 180.0};
+  EXPECT_LT(CaughtAtMouth(o, bay, 1, 0.015), 0.0);
   o.box = {0.0, 0.0, 0.0};
   EXPECT_LT(CaughtAtMouth(o, bay, 1, 0.015), 0.0);
   EXPECT_LT(CaughtAtMouth(o, bay, -1, 0.015), 0.0);

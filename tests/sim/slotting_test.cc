@@ -2,7 +2,8 @@
 // slots the box with the mass, friction, slot pose and robot start changed — and its mode use
 // is the paper's: π_s(P) before contact, π_s(D) while pushing. (Pilot seeds: the slotting
 // pilot has no variability of its own, so seeds alone change nothing; its success rate with
-// variability on is measured by scenarios/batches/slot_seeds.yaml, not asserted here.)
+// variability on is measured by scenarios/batches/slot_seeds.yaml, not asserted here, beyond
+// two seeds that need the recovery from a box caught at the bay's mouth.)
 #include <cmath>
 #include <string>
 #include <vector>
@@ -49,16 +50,24 @@ TEST_P(SlotVariantTest, BoxEndsSeatedInTheBay) {
 
 INSTANTIATE_TEST_SUITE_P(
     Ranges, SlotVariantTest,
-    ::testing::Values(Variant{"friction_045", "box_slot_d1_10.5kg", {"world.box.friction=0.45"}},
-                      Variant{"friction_030", "box_slot_d1_10.5kg", {"world.box.friction=0.3"}},
-                      Variant{"start_yaw_plus15", "box_slot_d1_7.5kg", {"world.robot.pose=[0,0,15]"}},
-                      Variant{"start_yaw_minus15", "box_slot_d1_7.5kg", {"world.robot.pose=[0,0,-15]"}},
-                      Variant{"slot_nearer_03", "box_slot_d2_7.5kg", {"world.slot.pose=[2.6,-1.1,-45]"}},
-                      Variant{"slot_further_03", "box_slot_d2_7.5kg", {"world.slot.pose=[3.2,-1.1,-45]"}},
-                      Variant{"slot_right_03", "box_slot_d1_5kg", {"world.slot.pose=[2.7,0.4,25]"}},
-                      Variant{"mass_9_slot_left_03",
-                              "box_slot_d2_10.5kg",
-                              {"world.box.mass_kg=9", "world.slot.pose=[2.9,-0.8,-45]"}}),
+    ::testing::Values(
+        Variant{"friction_045", "box_slot_d1_10.5kg", {"world.box.friction=0.45"}},
+        Variant{"friction_030", "box_slot_d1_10.5kg", {"world.box.friction=0.3"}},
+        Variant{"start_yaw_plus15", "box_slot_d1_7.5kg", {"world.robot.pose=[0,0,15]"}},
+        Variant{"start_yaw_minus15", "box_slot_d1_7.5kg", {"world.robot.pose=[0,0,-15]"}},
+        Variant{"slot_nearer_03", "box_slot_d2_7.5kg", {"world.slot.pose=[2.6,-1.1,-45]"}},
+        Variant{"slot_further_03", "box_slot_d2_7.5kg", {"world.slot.pose=[3.2,-1.1,-45]"}},
+        Variant{"slot_right_03", "box_slot_d1_5kg", {"world.slot.pose=[2.7,0.4,25]"}},
+        Variant{"mass_9_slot_left_03", "box_slot_d2_10.5kg", {"world.box.mass_kg=9", "world.slot.pose=[2.9,-0.8,-45]"}},
+        // With the operator's variability on, these seeds bring the box to the
+        // bay's mouth turned 15–25°, caught on a side wall's end: the pilot
+        // feels the stall, goes round to the caught side and nudges it clear.
+        Variant{"caught_turned_seed4",
+                "box_slot_d2_10.5kg",
+                {"seed=4", "operator.motor_noise_rad=0.002", "operator.sway_rad=0.01"}},
+        Variant{"caught_both_sides_seed9",
+                "box_slot_d2_5kg",
+                {"seed=9", "operator.motor_noise_rad=0.002", "operator.sway_rad=0.01"}}),
     [](const ::testing::TestParamInfo<Variant>& i) { return std::string(i.param.name); });
 
 // The seed sweep (scenarios/batches/slot_seeds.yaml) is not ten copies of one run: with its
