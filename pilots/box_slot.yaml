@@ -39,6 +39,9 @@
 #    that side face, nudge the box sideways (slowly: 3 cm/s, a light box runs on) until that
 #    wall's end is 1 cm clear of it, back away, turn back, and line up behind it again. Only
 #    a box not yet half into the bay is caught; past the mouth the walls guide it.
+# A box that would pass beside the bay (a stroke ends with its centre more than 0.3 m off the
+# axis, from 0.5 m before the mouth on: box_beside_mouth) is nudged the same way from the
+# side it is on, back onto the axis (within 5 cm).
 # Without a jam the stuck-box phases never run; the jam's only other effect is that a jam near
 # the bay ends the stroke sooner (in box_slot_d2_5kg: seated at the same 131.6 s, peak pitch
 # 0.23 rad instead of 0.32; the other five box_slot logs are bit-identical).
@@ -67,6 +70,8 @@ phases:
       - {when: {behaviour_jammed: true, box_caught: left, caught_within_m: 0.015}, next: caught_left_ease}
       - {when: {behaviour_jammed: true, box_off_seat_m: 0.5}, next: probe_right}
       - {when: {behaviour_jammed: true}, next: jam_release}
+      - {when: {behaviour_done: true, box_beside_mouth: right}, next: beside_right_ease}
+      - {when: {behaviour_done: true, box_beside_mouth: left}, next: beside_left_ease}
     until: {behaviour_done: true}
     next: release
   - name: probe_right
@@ -266,6 +271,110 @@ phases:
     params: {angle_deg: 90, rate_rad_s: 0.5, brake_rad_s2: 0.5}
     until: {turned_deg: 87, yaw_rate_below: 0.1, timeout_s: 15}
   - name: caught_left_settle_back
+    behaviour: hold
+    modes: {y: P}
+    until: {elapsed_s: 1.5}
+    next: back_off
+  - name: beside_right_ease
+    behaviour: back_off
+    modes: {s: P}
+    params: {ease_s: 0.6, retract_s: 0.5, retract: 0.9, speed_m_s: 0.0, hand_spread_m: -0.09, hand_down_m: 0.55}
+    until: {elapsed_s: 1.1}
+  - name: beside_right_back
+    behaviour: back_off
+    modes: {s: P}
+    params: {hand_spread_m: -0.09, hand_down_m: 0.55}
+    until: {box_gap_above_m: 0.45, timeout_s: 10}
+  - name: beside_right_turn
+    behaviour: turn
+    modes: {y: D}
+    params: {angle_deg: 90, rate_rad_s: 0.5, brake_rad_s2: 0.5}
+    until: {turned_deg: 87, yaw_rate_below: 0.1, timeout_s: 15}
+  - name: beside_right_settle
+    behaviour: hold
+    modes: {y: P}
+    until: {elapsed_s: 1.5}
+  - name: beside_right_line_up
+    behaviour: line_up
+    modes: {s: P, y: P, a: P}
+    params: {hand_spread_m: -0.09, hand_down_m: 0.55, face: right, standoff_m: 0.5, turn_tol_rad: 0.03, steer_lead: 0.3, yaw_gain_per_s: 1.0,
+             tol_m: 0.02, align_tol_rad: 0.1, done_gap_m: 0.03, mind_reach: true}
+    until: {behaviour_done: true, timeout_s: 40}
+  - name: beside_right_nudge
+    behaviour: nudge
+    modes: {s: D}
+    params: {hand_spread_m: -0.09, hand_down_m: 0.55, face: right, speed_m_s: 0.03, moved_m: 0.05, stuck_s: 4,
+             axis_tol_m: 0.05, max_moved_m: 0.6,
+             ramp_rad_s: 0.004, k_lean: 0.6, ki_lean: 0.3, lean_ff_rad: 0.03, max_lean_rad: 0.15, min_lean_rad: 0.0}
+    until: {behaviour_done: true}
+  - name: beside_right_release
+    behaviour: back_off
+    modes: {s: D}
+    params: {ease_s: 0.6, retract_s: 0.5, retract: 0.9, speed_m_s: 0.0, hand_spread_m: -0.09, hand_down_m: 0.55}
+    until: {elapsed_s: 1.1}
+  - name: beside_right_away
+    behaviour: back_off
+    modes: {s: P}
+    params: {hand_spread_m: -0.09, hand_down_m: 0.55}
+    until: {box_gap_above_m: 0.45, timeout_s: 10}
+  - name: beside_right_turn_back
+    behaviour: turn
+    modes: {y: D}
+    params: {angle_deg: -90, rate_rad_s: 0.5, brake_rad_s2: 0.5}
+    until: {turned_deg: 87, yaw_rate_below: 0.1, timeout_s: 15}
+  - name: beside_right_settle_back
+    behaviour: hold
+    modes: {y: P}
+    until: {elapsed_s: 1.5}
+    next: back_off
+  - name: beside_left_ease
+    behaviour: back_off
+    modes: {s: P}
+    params: {ease_s: 0.6, retract_s: 0.5, retract: 0.9, speed_m_s: 0.0, hand_spread_m: -0.09, hand_down_m: 0.55}
+    until: {elapsed_s: 1.1}
+  - name: beside_left_back
+    behaviour: back_off
+    modes: {s: P}
+    params: {hand_spread_m: -0.09, hand_down_m: 0.55}
+    until: {box_gap_above_m: 0.45, timeout_s: 10}
+  - name: beside_left_turn
+    behaviour: turn
+    modes: {y: D}
+    params: {angle_deg: -90, rate_rad_s: 0.5, brake_rad_s2: 0.5}
+    until: {turned_deg: 87, yaw_rate_below: 0.1, timeout_s: 15}
+  - name: beside_left_settle
+    behaviour: hold
+    modes: {y: P}
+    until: {elapsed_s: 1.5}
+  - name: beside_left_line_up
+    behaviour: line_up
+    modes: {s: P, y: P, a: P}
+    params: {hand_spread_m: -0.09, hand_down_m: 0.55, face: left, standoff_m: 0.5, turn_tol_rad: 0.03, steer_lead: 0.3, yaw_gain_per_s: 1.0,
+             tol_m: 0.02, align_tol_rad: 0.1, done_gap_m: 0.03, mind_reach: true}
+    until: {behaviour_done: true, timeout_s: 40}
+  - name: beside_left_nudge
+    behaviour: nudge
+    modes: {s: D}
+    params: {hand_spread_m: -0.09, hand_down_m: 0.55, face: left, speed_m_s: 0.03, moved_m: 0.05, stuck_s: 4,
+             axis_tol_m: 0.05, max_moved_m: 0.6,
+             ramp_rad_s: 0.004, k_lean: 0.6, ki_lean: 0.3, lean_ff_rad: 0.03, max_lean_rad: 0.15, min_lean_rad: 0.0}
+    until: {behaviour_done: true}
+  - name: beside_left_release
+    behaviour: back_off
+    modes: {s: D}
+    params: {ease_s: 0.6, retract_s: 0.5, retract: 0.9, speed_m_s: 0.0, hand_spread_m: -0.09, hand_down_m: 0.55}
+    until: {elapsed_s: 1.1}
+  - name: beside_left_away
+    behaviour: back_off
+    modes: {s: P}
+    params: {hand_spread_m: -0.09, hand_down_m: 0.55}
+    until: {box_gap_above_m: 0.45, timeout_s: 10}
+  - name: beside_left_turn_back
+    behaviour: turn
+    modes: {y: D}
+    params: {angle_deg: 90, rate_rad_s: 0.5, brake_rad_s2: 0.5}
+    until: {turned_deg: 87, yaw_rate_below: 0.1, timeout_s: 15}
+  - name: beside_left_settle_back
     behaviour: hold
     modes: {y: P}
     until: {elapsed_s: 1.5}

@@ -521,6 +521,7 @@ void Nudge::Declare(Schema* k, Nudge* b) {
   k->Number("params.steer_lead", &b->steer_lead_, 0.0, 2.0);
   k->Number("params.bay_clear_m", &b->bay_clear_m_, -1.0, 1.0);
   k->Number("params.max_moved_m", &b->max_moved_m_, 0.0, 5.0);
+  k->Number("params.axis_tol_m", &b->axis_tol_m_, -1.0, 1.0);
   k->Number("params.bay_half_width_m", &b->bay_.half_width_m, 0.0, 5.0);
   k->Number("params.bay_mouth_m", &b->bay_.mouth_m, 0.0, 5.0);
 }
@@ -545,7 +546,8 @@ void Nudge::Act(const Observation& o, double, Intent* in) {
   // Caught at the mouth on the side pushed: on until that wall's end is clear of the box.
   const int side = face_ == BoxFace::kLeft ? 1 : -1;
   const bool clear = bay_clear_m_ < 0.0 || face_ == BoxFace::kBack || CaughtAtMouth(o, bay_, side, 0.0) < -bay_clear_m_;
-  done_ = done_ || stuck || (moved >= moved_m_ && clear) || moved >= max_moved_m_;
+  const bool on_axis = axis_tol_m_ < 0.0 || std::abs(BoxInSlotFrame(o).lateral_m) < axis_tol_m_;
+  done_ = done_ || stuck || (moved >= moved_m_ && clear && on_axis) || moved >= max_moved_m_;
 }
 
 }  // namespace dlmsim::pilot

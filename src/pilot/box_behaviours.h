@@ -253,6 +253,9 @@ class Nudge final : public Behaviour {
   // most max_moved_m in all.
   BayView bay_;
   double bay_clear_m_ = -1.0, max_moved_m_ = 5.0;
+  // With axis_tol_m set, on past moved_m until the box's centre is within axis_tol_m of the
+  // slot's axis (a box that would pass beside the bay).
+  double axis_tol_m_ = -1.0;
   double yaw_cmd_ = 0.0, last_t_ = 0.0, box_x0_ = 0.0, box_y0_ = 0.0;
   bool done_ = false;
 };

@@ -36,6 +36,9 @@ void DeclareUntil(Schema* k, const std::string& p, Until* u) {
   k->Number(p + ".caught_within_m", &u->caught_within_m, 0.0, 1.0);
   k->Number(p + ".bay_half_width_m", &u->bay_half_width_m, 0.0, 5.0);
   k->Number(p + ".bay_mouth_m", &u->bay_mouth_m, 0.0, 5.0);
+  k->Enum(p + ".box_beside_mouth", &u->box_beside_mouth, {"left", "right"});
+  k->Number(p + ".beside_lateral_m", &u->beside_lateral_m, 0.0, 5.0);
+  k->Number(p + ".beside_within_m", &u->beside_within_m, 0.0, 5.0);
   k->Bool(p + ".behaviour_done", &u->behaviour_done);
   k->Bool(p + ".behaviour_jammed", &u->behaviour_jammed);
   k->Bool(p + ".latched", &u->latched_value);
@@ -43,10 +46,11 @@ void DeclareUntil(Schema* k, const std::string& p, Until* u) {
 }
 
 // `latched` is a three-way condition (closed, open, or not asked): set only when present.
-// Likewise `box_caught` names a side, resolved once here.
+// Likewise `box_caught` and `box_beside_mouth` name a side, resolved once here.
 void ResolveConditions(const YAML::Node& cond, Until* u) {
   if (cond && cond.IsMap() && cond["latched"]) u->latched = u->latched_value ? 1 : 0;
   u->box_caught_side = u->box_caught == "left" ? 1 : (u->box_caught == "right" ? -1 : 0);
+  u->box_beside_side = u->box_beside_mouth == "left" ? 1 : (u->box_beside_mouth == "right" ? -1 : 0);
 }
 
 }  // namespace
@@ -188,6 +192,11 @@ bool ScriptedPilot::Holds(const Until& u, const Observation& obs) const {
   }());
   check(u.box_caught_side != 0,
         CaughtAtMouth(obs, {u.bay_half_width_m, u.bay_mouth_m, 0.04}, u.box_caught_side, u.caught_within_m) > 0.0);
+  check(u.box_beside_side != 0, [&] {
+    const SlotView v = BoxInSlotFrame(obs);
+    return v.along_m >= -u.bay_mouth_m - u.beside_within_m && v.along_m <= u.bay_mouth_m &&
+           u.box_beside_side * v.lateral_m > u.beside_lateral_m;
+  }());
   check(u.box_moved_m >= 0.0, std::hypot(obs.box.x_m - box_start_x_, obs.box.y_m - box_start_y_) >= u.box_moved_m);
   check(u.behaviour_done, behaviours_[phase_]->Done());
   check(u.behaviour_jammed, behaviours_[phase_]->Jammed());

@@ -53,6 +53,12 @@ struct Until {
   int box_caught_side = 0;  // resolved from box_caught: +1 left, −1 right, 0 not set
   double caught_within_m = 0.02;
   double bay_half_width_m = 0.19, bay_mouth_m = 0.22;
+  // The box is beside the bay's mouth on this side ("left" or "right"; empty: not asked):
+  // its centre more than beside_lateral_m off the slot's axis, from beside_within_m before
+  // the mouth to the backrest's line (bay_mouth_m past the seat) — it would miss the bay.
+  std::string box_beside_mouth;
+  int box_beside_side = 0;  // resolved from box_beside_mouth: +1 left, −1 right, 0 not set
+  double beside_lateral_m = 0.3, beside_within_m = 0.5;
 };
 
 // The behaviour interface: targets for the operator's lean, torso yaw and arms.

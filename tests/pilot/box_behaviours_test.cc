@@ -264,6 +264,23 @@ TEST(BoxBehaviourTest, NudgeAtTheMouthGoesOnUntilTheWallsEndIsClear) {
   EXPECT_TRUE(b->Done());
 }
 
+TEST(BoxBehaviourTest, NudgeBesideTheMouthGoesOnUntilTheBoxIsOnTheAxis) {
+  // A box 0.4 m left of the slot's axis (slot at the origin facing +x), nudged on its left
+  // side: not done while 0.1 m off the axis, done within axis_tol_m of it.
+  auto b = Make("nudge", "{face: left, moved_m: 0.05, axis_tol_m: 0.05, max_moved_m: 0.6}");
+  Observation o = View(-0.6, 0.4, 0.0);
+  o.slot = {0.0, 0.0, 0.0};
+  Intent in = ActFor(b.get(), &o, 0.1);
+  o.box.y_m = 0.1;
+  o.time_s += 0.001;
+  b->Act(o, o.time_s, &in);
+  EXPECT_FALSE(b->Done());
+  o.box.y_m = 0.04;
+  o.time_s += 0.001;
+  b->Act(o, o.time_s, &in);
+  EXPECT_TRUE(b->Done());
+}
+
 TEST(BoxBehaviourTest, PushStrokeStallsWhenTheRobotPitchesOnAStillBox) {
   // The box does not move while the robot pitches 0.25 rad: with stall_pitch_rad 0.2 the
   // stroke ends jammed after stall_s; pitched 0.15 it pushes on.
