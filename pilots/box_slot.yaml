@@ -7,8 +7,11 @@
 #
 # A stuck box (paper Fig. 7), handled from what the pilot sees (box, slot, its hands) and feels
 # (its own lean, the haptic contact moment):
-#  - jam: pushing in π_s(D) the box has not moved for 2 s while the pilot leans 0.015 rad
-#    more than the most it has ever leant while this box slid (push_stroke jam_margin_rad),
+#  - jam: pushing in π_s(D) the box has not moved for 2 s while the pilot leans 0.03 rad
+#    more than the most it has ever leant while this box slid (push_stroke jam_margin_rad;
+#    at 0.015 a box that only paused in the first stroke, turning a little, was taken for
+#    jammed, and the probe of a box that was free tipped the robot over), or the robot
+#    pitches on it (the stall below),
 #    and the box is not yet near the bay (a jam there, at the mouth or the backrest, only
 #    ends the stroke);
 #  - probe: leaning gently (0.06 rad) it reaches the right hand 12 cm further into the face,
@@ -22,6 +25,23 @@
 #    The paper's operator lifted the box; here the hands' friction (0.3) caps the lift at
 #    ≈ 10 N, which cannot free a corner caught on a fixed obstacle (docs/stuck_box_notes.md),
 #    so the informed strategy is the sideways nudge.
+# A box caught at the bay's mouth (human variability puts it there misaligned: shifted
+# sideways or turned, a front corner or edge on a side wall's open end):
+#  - stall: pushing in π_s(D) the box has not moved for 1 s while the robot pitches beyond
+#    0.2 rad (push_stroke stall_pitch_rad; no push that moved a box needed more than 0.17) —
+#    the robot leans further and further on a box that will not give, and falls when it does;
+#    so the stroke ends jammed;
+#    A jammed stroke eases off in π_s(P), not D: a wedged box that gives while the robot,
+#    pitched on it in D, eases its lean lets the robot fall after it; in P it stays up;
+#  - caught: the jam is at the mouth, a side wall's end touching the box (box_caught);
+#  - free it: back off, turn a quarter turn in π_y(D) toward the box's side on the caught side
+#    (back to π_y(P): the torso's reach re-centres on the new heading, Eq. 12), line up on
+#    that side face, nudge the box sideways (slowly: 3 cm/s, a light box runs on) until that
+#    wall's end is 1 cm clear of it, back away, turn back, and line up behind it again. Only
+#    a box not yet half into the bay is caught; past the mouth the walls guide it.
+# A box that would pass beside the bay (a stroke ends with its centre more than 0.3 m off the
+# axis, from 0.5 m before the mouth on: box_beside_mouth) is nudged the same way from the
+# side it is on, back onto the axis (within 5 cm).
 # Without a jam the stuck-box phases never run; the jam's only other effect is that a jam near
 # the bay ends the stroke sooner (in box_slot_d2_5kg: seated at the same 131.6 s, peak pitch
 # 0.23 rad instead of 0.32; the other five box_slot logs are bit-identical).
@@ -42,11 +62,16 @@ phases:
              ki_lean: 0.3, lift_m: 0.08, lean_ff_rad: 0.03, max_lean_rad: 0.15, min_lean_rad: 0.0,
              stroke_m: 0.6, turn_stroke_m: 0.15, turn_tol_rad: 0.03, max_drift_m: 0.04, max_rel_rad: 0.1,
              steer_lead: 0.0, yaw_gain_per_s: 0.0, centre_rate_per_s: 1.0, max_shift_m: 0.04,
-             lookahead_m: 1.5, pre_slot_m: 0.5, min_ahead_m: 0.3, jam_margin_rad: 0.015, jam_s: 2}
+             lookahead_m: 1.5, pre_slot_m: 0.5, min_ahead_m: 0.3, jam_margin_rad: 0.03, jam_s: 2,
+             stall_pitch_rad: 0.2, stall_s: 1.0}
     branches:
       - {when: {box_seated_m: 0.012, box_seated_yaw_rad: 0.05, box_still_s: 0.5}, next: done}
+      - {when: {behaviour_jammed: true, box_caught: right, caught_within_m: 0.015}, next: caught_right_ease}
+      - {when: {behaviour_jammed: true, box_caught: left, caught_within_m: 0.015}, next: caught_left_ease}
       - {when: {behaviour_jammed: true, box_off_seat_m: 0.5}, next: probe_right}
-      - {when: {behaviour_jammed: true}, next: release}
+      - {when: {behaviour_jammed: true}, next: jam_release}
+      - {when: {behaviour_done: true, box_beside_mouth: right}, next: beside_right_ease}
+      - {when: {behaviour_done: true, box_beside_mouth: left}, next: beside_left_ease}
     until: {behaviour_done: true}
     next: release
   - name: probe_right
@@ -146,6 +171,220 @@ phases:
              align_tol_rad: 0.02, pre_slot_m: 0.5, min_ahead_m: 0.3, done_gap_m: 0.03, mind_reach: true}
     until: {behaviour_done: true, timeout_s: 40}
     next: push
+  - name: caught_right_ease
+    behaviour: back_off
+    modes: {s: P}
+    params: {ease_s: 0.6, retract_s: 0.5, retract: 0.9, speed_m_s: 0.0, hand_spread_m: -0.09, hand_down_m: 0.55}
+    until: {elapsed_s: 1.1}
+  - name: caught_right_back
+    behaviour: back_off
+    modes: {s: P}
+    params: {hand_spread_m: -0.09, hand_down_m: 0.55}
+    until: {box_gap_above_m: 0.45, timeout_s: 10}
+  - name: caught_right_turn
+    behaviour: turn
+    modes: {y: D}
+    params: {angle_deg: 90, rate_rad_s: 0.5, brake_rad_s2: 0.5}
+    until: {turned_deg: 87, yaw_rate_below: 0.1, timeout_s: 15}
+  - name: caught_right_settle
+    behaviour: hold
+    modes: {y: P}
+    until: {elapsed_s: 1.5}
+  - name: caught_right_line_up
+    behaviour: line_up
+    modes: {s: P, y: P, a: P}
+    params: {hand_spread_m: -0.09, hand_down_m: 0.55, face: right, standoff_m: 0.5, turn_tol_rad: 0.03, steer_lead: 0.3, yaw_gain_per_s: 1.0,
+             tol_m: 0.02, align_tol_rad: 0.1, done_gap_m: 0.03, mind_reach: true}
+    until: {behaviour_done: true, timeout_s: 40}
+  - name: caught_right_nudge
+    behaviour: nudge
+    modes: {s: D}
+    params: {hand_spread_m: -0.09, hand_down_m: 0.55, face: right, speed_m_s: 0.03, moved_m: 0.05, stuck_s: 4,
+             bay_clear_m: 0.01, max_moved_m: 0.35,
+             ramp_rad_s: 0.004, k_lean: 0.6, ki_lean: 0.3, lean_ff_rad: 0.03, max_lean_rad: 0.15, min_lean_rad: 0.0}
+    until: {behaviour_done: true}
+  - name: caught_right_release
+    behaviour: back_off
+    modes: {s: D}
+    params: {ease_s: 0.6, retract_s: 0.5, retract: 0.9, speed_m_s: 0.0, hand_spread_m: -0.09, hand_down_m: 0.55}
+    until: {elapsed_s: 1.1}
+  - name: caught_right_away
+    behaviour: back_off
+    modes: {s: P}
+    params: {hand_spread_m: -0.09, hand_down_m: 0.55}
+    until: {box_gap_above_m: 0.45, timeout_s: 10}
+  - name: caught_right_turn_back
+    behaviour: turn
+    modes: {y: D}
+    params: {angle_deg: -90, rate_rad_s: 0.5, brake_rad_s2: 0.5}
+    until: {turned_deg: 87, yaw_rate_below: 0.1, timeout_s: 15}
+  - name: caught_right_settle_back
+    behaviour: hold
+    modes: {y: P}
+    until: {elapsed_s: 1.5}
+    next: back_off
+  - name: caught_left_ease
+    behaviour: back_off
+    modes: {s: P}
+    params: {ease_s: 0.6, retract_s: 0.5, retract: 0.9, speed_m_s: 0.0, hand_spread_m: -0.09, hand_down_m: 0.55}
+    until: {elapsed_s: 1.1}
+  - name: caught_left_back
+    behaviour: back_off
+    modes: {s: P}
+    params: {hand_spread_m: -0.09, hand_down_m: 0.55}
+    until: {box_gap_above_m: 0.45, timeout_s: 10}
+  - name: caught_left_turn
+    behaviour: turn
+    modes: {y: D}
+    params: {angle_deg: -90, rate_rad_s: 0.5, brake_rad_s2: 0.5}
+    until: {turned_deg: 87, yaw_rate_below: 0.1, timeout_s: 15}
+  - name: caught_left_settle
+    behaviour: hold
+    modes: {y: P}
+    until: {elapsed_s: 1.5}
+  - name: caught_left_line_up
+    behaviour: line_up
+    modes: {s: P, y: P, a: P}
+    params: {hand_spread_m: -0.09, hand_down_m: 0.55, face: left, standoff_m: 0.5, turn_tol_rad: 0.03, steer_lead: 0.3, yaw_gain_per_s: 1.0,
+             tol_m: 0.02, align_tol_rad: 0.1, done_gap_m: 0.03, mind_reach: true}
+    until: {behaviour_done: true, timeout_s: 40}
+  - name: caught_left_nudge
+    behaviour: nudge
+    modes: {s: D}
+    params: {hand_spread_m: -0.09, hand_down_m: 0.55, face: left, speed_m_s: 0.03, moved_m: 0.05, stuck_s: 4,
+             bay_clear_m: 0.01, max_moved_m: 0.35,
+             ramp_rad_s: 0.004, k_lean: 0.6, ki_lean: 0.3, lean_ff_rad: 0.03, max_lean_rad: 0.15, min_lean_rad: 0.0}
+    until: {behaviour_done: true}
+  - name: caught_left_release
+    behaviour: back_off
+    modes: {s: D}
+    params: {ease_s: 0.6, retract_s: 0.5, retract: 0.9, speed_m_s: 0.0, hand_spread_m: -0.09, hand_down_m: 0.55}
+    until: {elapsed_s: 1.1}
+  - name: caught_left_away
+    behaviour: back_off
+    modes: {s: P}
+    params: {hand_spread_m: -0.09, hand_down_m: 0.55}
+    until: {box_gap_above_m: 0.45, timeout_s: 10}
+  - name: caught_left_turn_back
+    behaviour: turn
+    modes: {y: D}
+    params: {angle_deg: 90, rate_rad_s: 0.5, brake_rad_s2: 0.5}
+    until: {turned_deg: 87, yaw_rate_below: 0.1, timeout_s: 15}
+  - name: caught_left_settle_back
+    behaviour: hold
+    modes: {y: P}
+    until: {elapsed_s: 1.5}
+    next: back_off
+  - name: beside_right_ease
+    behaviour: back_off
+    modes: {s: P}
+    params: {ease_s: 0.6, retract_s: 0.5, retract: 0.9, speed_m_s: 0.0, hand_spread_m: -0.09, hand_down_m: 0.55}
+    until: {elapsed_s: 1.1}
+  - name: beside_right_back
+    behaviour: back_off
+    modes: {s: P}
+    params: {hand_spread_m: -0.09, hand_down_m: 0.55}
+    until: {box_gap_above_m: 0.45, timeout_s: 10}
+  - name: beside_right_turn
+    behaviour: turn
+    modes: {y: D}
+    params: {angle_deg: 90, rate_rad_s: 0.5, brake_rad_s2: 0.5}
+    until: {turned_deg: 87, yaw_rate_below: 0.1, timeout_s: 15}
+  - name: beside_right_settle
+    behaviour: hold
+    modes: {y: P}
+    until: {elapsed_s: 1.5}
+  - name: beside_right_line_up
+    behaviour: line_up
+    modes: {s: P, y: P, a: P}
+    params: {hand_spread_m: -0.09, hand_down_m: 0.55, face: right, standoff_m: 0.5, turn_tol_rad: 0.03, steer_lead: 0.3, yaw_gain_per_s: 1.0,
+             tol_m: 0.02, align_tol_rad: 0.1, done_gap_m: 0.03, mind_reach: true}
+    until: {behaviour_done: true, timeout_s: 40}
+  - name: beside_right_nudge
+    behaviour: nudge
+    modes: {s: D}
+    params: {hand_spread_m: -0.09, hand_down_m: 0.55, face: right, speed_m_s: 0.03, moved_m: 0.05, stuck_s: 4,
+             axis_tol_m: 0.05, max_moved_m: 0.6,
+             ramp_rad_s: 0.004, k_lean: 0.6, ki_lean: 0.3, lean_ff_rad: 0.03, max_lean_rad: 0.15, min_lean_rad: 0.0}
+    until: {behaviour_done: true}
+  - name: beside_right_release
+    behaviour: back_off
+    modes: {s: D}
+    params: {ease_s: 0.6, retract_s: 0.5, retract: 0.9, speed_m_s: 0.0, hand_spread_m: -0.09, hand_down_m: 0.55}
+    until: {elapsed_s: 1.1}
+  - name: beside_right_away
+    behaviour: back_off
+    modes: {s: P}
+    params: {hand_spread_m: -0.09, hand_down_m: 0.55}
+    until: {box_gap_above_m: 0.45, timeout_s: 10}
+  - name: beside_right_turn_back
+    behaviour: turn
+    modes: {y: D}
+    params: {angle_deg: -90, rate_rad_s: 0.5, brake_rad_s2: 0.5}
+    until: {turned_deg: 87, yaw_rate_below: 0.1, timeout_s: 15}
+  - name: beside_right_settle_back
+    behaviour: hold
+    modes: {y: P}
+    until: {elapsed_s: 1.5}
+    next: back_off
+  - name: beside_left_ease
+    behaviour: back_off
+    modes: {s: P}
+    params: {ease_s: 0.6, retract_s: 0.5, retract: 0.9, speed_m_s: 0.0, hand_spread_m: -0.09, hand_down_m: 0.55}
+    until: {elapsed_s: 1.1}
+  - name: beside_left_back
+    behaviour: back_off
+    modes: {s: P}
+    params: {hand_spread_m: -0.09, hand_down_m: 0.55}
+    until: {box_gap_above_m: 0.45, timeout_s: 10}
+  - name: beside_left_turn
+    behaviour: turn
+    modes: {y: D}
+    params: {angle_deg: -90, rate_rad_s: 0.5, brake_rad_s2: 0.5}
+    until: {turned_deg: 87, yaw_rate_below: 0.1, timeout_s: 15}
+  - name: beside_left_settle
+    behaviour: hold
+    modes: {y: P}
+    until: {elapsed_s: 1.5}
+  - name: beside_left_line_up
+    behaviour: line_up
+    modes: {s: P, y: P, a: P}
+    params: {hand_spread_m: -0.09, hand_down_m: 0.55, face: left, standoff_m: 0.5, turn_tol_rad: 0.03, steer_lead: 0.3, yaw_gain_per_s: 1.0,
+             tol_m: 0.02, align_tol_rad: 0.1, done_gap_m: 0.03, mind_reach: true}
+    until: {behaviour_done: true, timeout_s: 40}
+  - name: beside_left_nudge
+    behaviour: nudge
+    modes: {s: D}
+    params: {hand_spread_m: -0.09, hand_down_m: 0.55, face: left, speed_m_s: 0.03, moved_m: 0.05, stuck_s: 4,
+             axis_tol_m: 0.05, max_moved_m: 0.6,
+             ramp_rad_s: 0.004, k_lean: 0.6, ki_lean: 0.3, lean_ff_rad: 0.03, max_lean_rad: 0.15, min_lean_rad: 0.0}
+    until: {behaviour_done: true}
+  - name: beside_left_release
+    behaviour: back_off
+    modes: {s: D}
+    params: {ease_s: 0.6, retract_s: 0.5, retract: 0.9, speed_m_s: 0.0, hand_spread_m: -0.09, hand_down_m: 0.55}
+    until: {elapsed_s: 1.1}
+  - name: beside_left_away
+    behaviour: back_off
+    modes: {s: P}
+    params: {hand_spread_m: -0.09, hand_down_m: 0.55}
+    until: {box_gap_above_m: 0.45, timeout_s: 10}
+  - name: beside_left_turn_back
+    behaviour: turn
+    modes: {y: D}
+    params: {angle_deg: 90, rate_rad_s: 0.5, brake_rad_s2: 0.5}
+    until: {turned_deg: 87, yaw_rate_below: 0.1, timeout_s: 15}
+  - name: beside_left_settle_back
+    behaviour: hold
+    modes: {y: P}
+    until: {elapsed_s: 1.5}
+    next: back_off
+  - name: jam_release
+    behaviour: back_off
+    modes: {s: P}
+    params: {ease_s: 0.6, retract_s: 0.5, retract: 0.9, speed_m_s: 0.0, hand_spread_m: -0.09, hand_down_m: 0.55}
+    until: {elapsed_s: 1.1}
+    next: back_off
   - name: release
     behaviour: back_off
     modes: {s: D}

@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <numbers>
 
+#include "control/contact_state.h"
 #include "scenario/grader.h"
 
 namespace dlmsim::scenario {
@@ -37,6 +38,7 @@ void ContactFidelity::Observe(const StepView& v) {
   double hand_f[kArms][3] = {{0, 0, 0}, {0, 0, 0}};
   double moment_z = 0.0;
   bool hand_contact = false;
+  bool hand_touching[kArms] = {false, false};
   for (int i = 0; i < v.d->ncon; ++i) {
     const mjContact& c = v.d->contact[i];
     const int b1 = v.m->geom_bodyid[c.geom1], b2 = v.m->geom_bodyid[c.geom2];
@@ -55,6 +57,7 @@ void ContactFidelity::Observe(const StepView& v) {
     if (hand < kArms) {
       for (int k = 0; k < 3; ++k) hand_f[hand][k] += f[k];
       hand_contact = true;
+      hand_touching[hand] = true;
     }
     moment_z += (c.pos[0] - com[0]) * f[1] - (c.pos[1] - com[1]) * f[0];
   }
@@ -95,9 +98,6 @@ void ContactFidelity::Observe(const StepView& v) {
     for (int k = 0; k < 3; ++k) {
       f_est_[a][k] += alpha * (est[a][k] - f_est_[a][k]);
       f_true_[a][k] += alpha * (tru[a][k] - f_true_[a][k]);
-      const double e = f_est_[a][k] - f_true_[a][k];
-      force_err2_ += e * e;
-      force2_ += f_true_[a][k] * f_true_[a][k];
       n2 += f_true_[a][k] * f_true_[a][k];
     }
     peak_hand_force_n_ = std::max(peak_hand_force_n_, std::sqrt(n2));
@@ -105,10 +105,25 @@ void ContactFidelity::Observe(const StepView& v) {
   m_est_ += alpha * (ctrl.moment_ext_z_nm - m_est_);
   m_true_ += alpha * (moment_z - m_true_);
   const double m = m_est_, t = m_true_;
-  ++contact_n_;
   contact_time_s_ += v.m->opt.timestep;
-  moment_.Add(m, t);
   peak_true_moment_nm_ = std::max(peak_true_moment_nm_, std::abs(t));
+  // The estimate is scored where the controller's contact state (λ of Eq. 25) has the same
+  // hands touching as the truth. Within its dwell (55 ms) after a hand lands or lets go λ
+  // lags by design, and a hand that touched during the dwell would count as estimator error;
+  // how much of the contact that leaves out is its own metric, contact_state_agreement.
+  for (int a = 0; a < kArms; ++a) {
+    if (control::ModeHasHand(ctrl.contact, a) != hand_touching[a]) return;
+  }
+  agreed_time_s_ += v.m->opt.timestep;
+  ++contact_n_;
+  moment_.Add(m, t);
+  for (int a = 0; a < kArms; ++a) {
+    for (int k = 0; k < 3; ++k) {
+      const double e = f_est_[a][k] - f_true_[a][k];
+      force_err2_ += e * e;
+      force2_ += f_true_[a][k] * f_true_[a][k];
+    }
+  }
 }
 
 double ContactFidelity::moment_correlation() const { return moment_.R(); }
@@ -123,8 +138,10 @@ void ContactFidelity::AddCriterion(const GradingConfig& g, GradeReport* r) const
   const bool pass = contact_n_ > 1 && corr >= g.fidelity_r && rel <= g.fidelity_force_rms;
   Criterion fid{"feedback_fidelity", pass, corr, g.fidelity_r, "r (moment)", ""};
   if (!pass) {
-    if (contact_n_ <= 1) {
+    if (contact_time_s_ <= 0.0) {
       fid.reason = "the hands never touched the box";
+    } else if (contact_n_ <= 1) {
+      fid.reason = "the controller's contact state never agreed with the hands' true contact";
     } else {
       char buf[200];
       std::snprintf(buf, sizeof(buf),

@@ -28,10 +28,13 @@ class ContactFidelity {
   double hand_force_n() const { return hand_force_n_; }
 
   double contact_time_s() const { return contact_time_s_; }
+  // The steps with a hand on the box where the controller's contact state has the same hands
+  // touching (the steps the estimate is scored on), and their share of the contact time.
   long contact_steps() const { return contact_n_; }
-  // Pearson r of the estimated vs true z-moment about the robot's CoM over the contact steps.
+  double contact_state_agreement() const { return contact_time_s_ > 0.0 ? agreed_time_s_ / contact_time_s_ : 0.0; }
+  // Pearson r of the estimated vs true z-moment about the robot's CoM over the scored steps.
   double moment_correlation() const;
-  // Hand-force error RMS relative to the RMS true hand force (1 without contact).
+  // Hand-force error RMS relative to the RMS true hand force over the scored steps (1 without).
   double force_error_rms_fraction() const;
   // Peaks of the 10 Hz low-passed true signals over the contact steps.
   double peak_hand_force_n() const { return peak_hand_force_n_; }
@@ -46,9 +49,9 @@ class ContactFidelity {
   std::vector<signed char> hand_of_geom_;  // per geom: 0 left hand, 1 right hand, 2 other robot geom, −1 none
   bool hand_contact_ = false;
   double hand_force_n_ = 0.0;
-  // Moment correlation sums and hand-force error energy over the steps with hand contact.
+  // Moment correlation sums and hand-force error energy over the scored steps.
   long contact_n_ = 0;
-  double contact_time_s_ = 0.0;
+  double contact_time_s_ = 0.0, agreed_time_s_ = 0.0;
   Correlation moment_;
   double force_err2_ = 0.0, force2_ = 0.0;
   double peak_hand_force_n_ = 0.0, peak_true_moment_nm_ = 0.0;

@@ -461,6 +461,7 @@ void BoxPushGrader::Finish(const control::RobotController&, GradeReport* r) {
   r->metrics.emplace_back("box_travel_m", box_travel_m_);
   r->metrics.emplace_back("box_turn_deg", turn_deg);
   r->metrics.emplace_back("contact_time_s", fidelity_.contact_time_s());
+  r->metrics.emplace_back("contact_state_agreement", fidelity_.contact_state_agreement());
   r->metrics.emplace_back("moment_correlation", fidelity_.moment_correlation());
   r->metrics.emplace_back("hand_force_error_rms_fraction", fidelity_.force_error_rms_fraction());
   r->metrics.emplace_back("peak_hand_force_n", fidelity_.peak_hand_force_n());

@@ -237,6 +237,7 @@ void BoxSlotGrader::Finish(const control::RobotController& /*ctrl*/, GradeReport
                           before_contact_s_ > 0.0 ? before_contact_p_s_ / before_contact_s_ : 0.0);
   r->metrics.emplace_back("d_share_in_contact", in_contact_s_ > 0.0 ? in_contact_d_s_ / in_contact_s_ : 0.0);
   if (g_.fidelity) {
+    r->metrics.emplace_back("contact_state_agreement", contact_.contact_state_agreement());
     r->metrics.emplace_back("moment_correlation", contact_.moment_correlation());
     r->metrics.emplace_back("hand_force_error_rms_fraction", contact_.force_error_rms_fraction());
     r->metrics.emplace_back("peak_contact_moment_nm", contact_.peak_contact_moment_nm());

@@ -314,10 +314,11 @@ TEST_F(SlotGraderTest, StuckTimeCountsPushingWhileTheBoxStandsStill) {
   q[2] = 0.15;
   plant_->Forward();
   BoxSlotGrader g(scenario_.grading, scenario_.duration_s);
-  Observe(&g, 0.3);
+  Observe(&g, 0.3);  // the controller has not sensed the hand yet (its contact state: none)
   mjtNum* v = d->qvel + world_.box_qvel;
   v[0] = 0.05;  // the same push with the box moving is not stuck
   plant_->Forward();
+  status_.contact = control::ContactMode::kLeft;  // now it has: these steps are scored
   Observe(&g, 0.2);
   const GradeReport r = Finish(&g);
   EXPECT_NEAR(Metric(r, "contact_time_s"), 0.5, 1e-9);
@@ -328,6 +329,8 @@ TEST_F(SlotGraderTest, StuckTimeCountsPushingWhileTheBoxStandsStill) {
   Metric(r, "moment_correlation");
   Metric(r, "hand_force_error_rms_fraction");
   EXPECT_GT(Metric(r, "peak_contact_moment_nm"), 0.0);
+  // The estimate is scored only where the controller's contact state matches the truth.
+  EXPECT_NEAR(Metric(r, "contact_state_agreement"), 0.2 / 0.5, 1e-6);
   EXPECT_FALSE(Crit(r, "box_in_slot").pass);  // the box is at the robot, not in the slot
 }
 
