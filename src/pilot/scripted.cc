@@ -34,8 +34,8 @@ void DeclareUntil(Schema* k, const std::string& p, Until* u) {
   k->Number(p + ".box_off_seat_m", &u->box_off_seat_m, 0.0, 1e3);
   k->Enum(p + ".box_caught", &u->box_caught, {"left", "right"});
   k->Number(p + ".caught_within_m", &u->caught_within_m, 0.0, 1.0);
-  k->Number(p + ".bay_half_width_m", &u->bay_half_width_m, 0.0, 5.0);
-  k->Number(p + ".bay_mouth_m", &u->bay_mouth_m, 0.0, 5.0);
+  k->Number(p + ".bay_half_width_m", &u->bay.half_width_m, 0.0, 5.0);
+  k->Number(p + ".bay_mouth_m", &u->bay.mouth_m, 0.0, 5.0);
   k->Enum(p + ".box_beside_mouth", &u->box_beside_mouth, {"left", "right"});
   k->Number(p + ".beside_lateral_m", &u->beside_lateral_m, 0.0, 5.0);
   k->Number(p + ".beside_within_m", &u->beside_within_m, 0.0, 5.0);
@@ -190,11 +190,10 @@ bool ScriptedPilot::Holds(const Until& u, const Observation& obs) const {
     const SlotView v = BoxInSlotFrame(obs);
     return std::hypot(v.along_m, v.lateral_m) > u.box_off_seat_m;
   }());
-  check(u.box_caught_side != 0,
-        CaughtAtMouth(obs, {u.bay_half_width_m, u.bay_mouth_m, 0.04}, u.box_caught_side, u.caught_within_m) > 0.0);
+  check(u.box_caught_side != 0, CaughtAtMouth(obs, u.bay, u.box_caught_side, u.caught_within_m) > 0.0);
   check(u.box_beside_side != 0, [&] {
     const SlotView v = BoxInSlotFrame(obs);
-    return v.along_m >= -u.bay_mouth_m - u.beside_within_m && v.along_m <= u.bay_mouth_m &&
+    return v.along_m >= -u.bay.mouth_m - u.beside_within_m && v.along_m <= u.bay.mouth_m &&
            u.box_beside_side * v.lateral_m > u.beside_lateral_m;
   }());
   check(u.box_moved_m >= 0.0, std::hypot(obs.box.x_m - box_start_x_, obs.box.y_m - box_start_y_) >= u.box_moved_m);

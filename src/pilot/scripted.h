@@ -19,6 +19,7 @@
 #include <string>
 #include <vector>
 
+#include "pilot/box_plan.h"
 #include "pilot/pilot.h"
 #include "pilot/settings.h"
 
@@ -47,15 +48,15 @@ struct Until {
   double timeout_s = -1.0;           // ends the phase whatever the rest say
   // The box is caught at the bay's mouth on this side ("left" or "right" of the slot's axis;
   // empty: not asked): that side wall's open end is within caught_within_m of the box
-  // (CaughtAtMouth; the bay bay_half_width_m wide each side, its mouth bay_mouth_m before
-  // the seat).
+  // (CaughtAtMouth; the bay as `bay_half_width_m` and `bay_mouth_m` give it, defaults those
+  // of models/scene_box.xml).
   std::string box_caught;
   int box_caught_side = 0;  // resolved from box_caught: +1 left, −1 right, 0 not set
   double caught_within_m = 0.02;
-  double bay_half_width_m = 0.19, bay_mouth_m = 0.22;
+  BayView bay;
   // The box is beside the bay's mouth on this side ("left" or "right"; empty: not asked):
   // its centre more than beside_lateral_m off the slot's axis, from beside_within_m before
-  // the mouth to the backrest's line (bay_mouth_m past the seat) — it would miss the bay.
+  // the mouth to the backrest's line (bay.mouth_m past the seat) — it would miss the bay.
   std::string box_beside_mouth;
   int box_beside_side = 0;  // resolved from box_beside_mouth: +1 left, −1 right, 0 not set
   double beside_lateral_m = 0.3, beside_within_m = 0.5;
