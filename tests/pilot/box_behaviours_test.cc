@@ -220,6 +220,12 @@ Intent ActFor(Behaviour* b, Observation* o, double seconds) {
   return in;
 }
 
+// One more 1 ms step of a started behaviour, on what it sees now.
+void ActNext(Behaviour* b, Observation* o, Intent* in) {
+  o->time_s += 0.001;
+  b->Act(*o, o->time_s, in);
+}
+
 TEST(BoxBehaviourTest, ProbeReachesOneHandFurtherIntoTheFace) {
   // The probe's right hand goes further forward than its left; the lean is held (the target
   // adapts upward while the body, here never moving, lags it).
@@ -241,8 +247,7 @@ TEST(BoxBehaviourTest, NudgeTurnsTowardTheSideFacesNormalAndEndsOnceTheBoxMoved)
   EXPECT_GT(in.yaw_rad, 0.0);
   EXPECT_FALSE(b->Done());
   o.box.y_m = 0.11;
-  o.time_s += 0.001;
-  b->Act(o, o.time_s, &in);
+  ActNext(b.get(), &o, &in);
   EXPECT_TRUE(b->Done());
 }
 
@@ -255,12 +260,10 @@ TEST(BoxBehaviourTest, NudgeAtTheMouthGoesOnUntilTheWallsEndIsClear) {
   o.slot = {0.0, 0.0, 0.0};
   Intent in = ActFor(b.get(), &o, 0.1);
   o.box.y_m = -0.03;  // moved 17 cm: the box's right side 1 cm inside the wall's end
-  o.time_s += 0.001;
-  b->Act(o, o.time_s, &in);
+  ActNext(b.get(), &o, &in);
   EXPECT_FALSE(b->Done());
   o.box.y_m = -0.01;  // 3 cm inside: clear
-  o.time_s += 0.001;
-  b->Act(o, o.time_s, &in);
+  ActNext(b.get(), &o, &in);
   EXPECT_TRUE(b->Done());
 }
 
@@ -272,12 +275,10 @@ TEST(BoxBehaviourTest, NudgeBesideTheMouthGoesOnUntilTheBoxIsOnTheAxis) {
   o.slot = {0.0, 0.0, 0.0};
   Intent in = ActFor(b.get(), &o, 0.1);
   o.box.y_m = 0.1;
-  o.time_s += 0.001;
-  b->Act(o, o.time_s, &in);
+  ActNext(b.get(), &o, &in);
   EXPECT_FALSE(b->Done());
   o.box.y_m = 0.04;
-  o.time_s += 0.001;
-  b->Act(o, o.time_s, &in);
+  ActNext(b.get(), &o, &in);
   EXPECT_TRUE(b->Done());
 }
 
@@ -293,8 +294,7 @@ TEST(BoxBehaviourTest, PushStrokeStallsWhenTheRobotPitchesOnAStillBox) {
     EXPECT_FALSE(b->Done()) << pitch;
     Intent in;
     for (int i = 0; i < 200; ++i) {
-      o.time_s += 0.001;
-      b->Act(o, o.time_s, &in);
+      ActNext(b.get(), &o, &in);
     }
     EXPECT_EQ(b->Done(), pitch > 0.2) << pitch;
     EXPECT_EQ(b->Jammed(), pitch > 0.2) << pitch;
