@@ -404,20 +404,17 @@ void PushStroke::Act(const Observation& o, double, Intent* in) {
   const bool drifted = std::abs(shift_m_) >= max_shift_m_ && std::abs(HandOffset(o) - want_offset) > max_drift_m_;
   // Jammed (against a wall's end, say): leaning as hard as the pilot will and the box has
   // not moved for stuck_s — back off and plan again rather than lean on until falling.
+  const bool sliding = o.box_speed_m_s >= kStuckSpeedMS;
+  if (sliding) last_sliding_s_ = o.time_s;
+  const double still_s = o.time_s - std::max(last_sliding_s_, start_s_);  // in this stroke
   if (jam_margin_rad_ > 0.0) {
-    if (o.box_speed_m_s >= kStuckSpeedMS) {
-      sliding_lean_rad_ = std::max(sliding_lean_rad_, o.self.theta_h_rad);
-      last_sliding_s_ = o.time_s;
-    }
-    jammed_ = sliding_lean_rad_ >= 0.0 && o.time_s - std::max(last_sliding_s_, start_s_) >= jam_s_ &&
-              o.self.theta_h_rad > sliding_lean_rad_ + jam_margin_rad_;
+    if (sliding) sliding_lean_rad_ = std::max(sliding_lean_rad_, o.self.theta_h_rad);
+    jammed_ = sliding_lean_rad_ >= 0.0 && still_s >= jam_s_ && o.self.theta_h_rad > sliding_lean_rad_ + jam_margin_rad_;
   }
   // Stalled: the robot pitches further than any push that moved a box needed, and the box
   // does not move — stop before it gives and the robot, leaning on it, falls after it.
   if (stall_pitch_rad_ > 0.0) {
-    if (o.box_speed_m_s >= kStuckSpeedMS) last_moving_s_ = o.time_s;
-    stalled_ = stalled_ || (o.time_s - std::max(last_moving_s_, start_s_) >= stall_s_ &&
-                            std::abs(o.robot_pitch_rad) > stall_pitch_rad_);
+    stalled_ = stalled_ || (still_s >= stall_s_ && std::abs(o.robot_pitch_rad) > stall_pitch_rad_);
     jammed_ = jammed_ || stalled_;
   }
   const bool stuck = stuck_s_ > 0.0 && lean_.stalled_s(o.time_s) > stuck_s_;

@@ -161,7 +161,7 @@ class PushStroke final : public Behaviour {
   // With stall_pitch_rad set, also jammed (and the stroke over) once the box has not moved
   // for stall_s while the robot pitches beyond stall_pitch_rad: in π_s(D) against a box that
   // will not give the robot leans on it further and further, and falls when it gives.
-  double stall_pitch_rad_ = 0.0, stall_s_ = 1.0, last_moving_s_ = -1e9;
+  double stall_pitch_rad_ = 0.0, stall_s_ = 1.0;
   bool jammed_ = false, stalled_ = false;
   double speed_m_s_ = 0.15, final_speed_m_s_ = 0.06, slow_within_m_ = 0.6, lookahead_m_ = 0.8;
   double pre_slot_m_ = 0.0, min_ahead_m_ = 0.15;
