@@ -151,6 +151,8 @@ int RunCommand(const RunOptions& o) {
   j["seed"] = s.seed;
   j["overrides"] = overrides;
   j["pilot"] = s.pilot;
+  // Names for the log's pilot_phase column (empty when a trace drove the run).
+  j["pilot_phases"] = simulation.pilot() ? simulation.pilot()->PhaseNames() : std::vector<std::string>{};
   j["versions"] = {{"dlmsim", ThisBuild().version}, {"mujoco", mj_versionString()}};
   j["model_hash"] = ModelHash({paths.model_dir + "/satyrr.xml", paths.model_dir + "/scene_" + s.scene + ".xml",
                                paths.model_dir + "/hmi.xml", paths.urdf});

@@ -139,6 +139,12 @@ ScriptedPilot::ScriptedPilot(const PilotSpec& spec, const PilotSettings& setting
   }
 }
 
+std::vector<std::string> ScriptedPilot::PhaseNames() const {
+  std::vector<std::string> names;
+  for (const PhaseSpec& p : phases_) names.push_back(p.name.empty() ? p.behaviour : p.name);
+  return names;
+}
+
 const std::string& ScriptedPilot::phase_name() const {
   if (phase_ < 0 || finished()) return done_name_;
   return phases_[phase_].name.empty() ? phases_[phase_].behaviour : phases_[phase_].name;

@@ -117,6 +117,8 @@ class ScriptedPilot final : public Pilot {
   int phase_index() const { return phase_; }
   const std::string& phase_name() const;
   bool finished() const { return phase_ >= static_cast<int>(phases_.size()); }
+  // Phase names by index (the log's pilot_phase column indexes this).
+  std::vector<std::string> PhaseNames() const;
 
  private:
   void StartPhase(int i, const Observation& obs);

@@ -44,7 +44,10 @@ const std::vector<std::string>& Log::Columns() {
       // bar centre, collaborator's hand, its
       // horizontal force on the bar, latches.
       "bar_x_m", "bar_y_m", "bar_yaw_rad", "collaborator_x_m", "collaborator_y_m", "interaction_fx_n",
-      "interaction_fy_n", "latched"};
+      "interaction_fy_n", "latched",
+      // The scripted pilot's phase (index into summary.json's
+      // pilot_phases; −1 when a trace is replayed).
+      "pilot_phase"};
   return kColumns;
 }
 
@@ -360,6 +363,7 @@ void Simulation::Record() {
   } else {
     for (int i = 0; i < 8; ++i) row[k++] = 0.0;
   }
+  row[k++] = pilot_ ? static_cast<double>(pilot_->phase_index()) : -1.0;
 }
 
 RunResult Simulation::Run() {
