@@ -42,6 +42,18 @@
 # A box that would pass beside the bay (a stroke ends with its centre more than 0.3 m off the
 # axis, from 0.5 m before the mouth on: box_beside_mouth) is nudged the same way from the
 # side it is on, back onto the axis (within 5 cm).
+# Hands and turns (from the ten-seed sweep, docs/slotting_notes.md, session 4):
+#  - an off-centre stroke (the stance 5 cm off the face's centre) put the outer hand 0.14 m
+#    out on the 0.15 m half-face; pushing a heavy box it slid round the corner, the inner
+#    hand pushed alone and turned the box the wrong way. push_stroke draws the hands
+#    together until the outer one is 3.5 cm inside the edge (edge_margin_m), keeping their
+#    midpoint, the lever;
+#  - the approach turns its heading at most 1 rad/s (max_turn_rate_rad_s): a stance point
+#    that jumped behind the robot (the box settled back off a wall's end) was turned to at
+#    ≈3 rad/s, a wheel slipped braking the spin, and the robot fell;
+#  - after a side nudge the pilot backs off until its hands are 0.45 m clear of the box
+#    (box_clear_m): the back face's gap does not grow going sideways, so it used to back
+#    off 1.1 m, to the 10 s timeout.
 # Without a jam the stuck-box phases never run; the jam's only other effect is that a jam near
 # the bay ends the stroke sooner (in box_slot_d2_5kg: seated at the same 131.6 s, peak pitch
 # 0.23 rad instead of 0.32; the other five box_slot logs are bit-identical).
@@ -53,7 +65,7 @@ phases:
     modes: {s: P, y: P, a: P}
     params: {hand_spread_m: -0.09, hand_down_m: 0.55, max_offset_m: 0.05, offset_gain_m_per_rad: 0.5,
              turn_tol_rad: 0.03, lookahead_m: 1.5, steer_lead: 1.0, tol_m: 0.02, align_tol_rad: 0.02,
-             pre_slot_m: 0.5, min_ahead_m: 0.3}
+             pre_slot_m: 0.5, min_ahead_m: 0.3, max_turn_rate_rad_s: 1.0}
     until: {box_gap_below_m: 0.03, timeout_s: 25}
   - name: push
     behaviour: push_stroke
@@ -63,7 +75,7 @@ phases:
              stroke_m: 0.6, turn_stroke_m: 0.15, turn_tol_rad: 0.03, max_drift_m: 0.04, max_rel_rad: 0.1,
              steer_lead: 0.0, yaw_gain_per_s: 0.0, centre_rate_per_s: 1.0, max_shift_m: 0.04,
              lookahead_m: 1.5, pre_slot_m: 0.5, min_ahead_m: 0.3, jam_margin_rad: 0.03, jam_s: 2,
-             stall_pitch_rad: 0.2, stall_s: 1.0}
+             stall_pitch_rad: 0.2, stall_s: 1.0, edge_margin_m: 0.035}
     branches:
       - {when: {box_seated_m: 0.012, box_seated_yaw_rad: 0.05, box_still_s: 0.5}, next: done}
       - {when: {behaviour_jammed: true, box_caught: right, caught_within_m: 0.015}, next: caught_right_ease}
@@ -212,7 +224,7 @@ phases:
     behaviour: back_off
     modes: {s: P}
     params: {hand_spread_m: -0.09, hand_down_m: 0.55}
-    until: {box_gap_above_m: 0.45, timeout_s: 10}
+    until: {box_clear_m: 0.45, timeout_s: 10}
   - name: caught_right_turn_back
     behaviour: turn
     modes: {y: D}
@@ -264,7 +276,7 @@ phases:
     behaviour: back_off
     modes: {s: P}
     params: {hand_spread_m: -0.09, hand_down_m: 0.55}
-    until: {box_gap_above_m: 0.45, timeout_s: 10}
+    until: {box_clear_m: 0.45, timeout_s: 10}
   - name: caught_left_turn_back
     behaviour: turn
     modes: {y: D}
@@ -316,7 +328,7 @@ phases:
     behaviour: back_off
     modes: {s: P}
     params: {hand_spread_m: -0.09, hand_down_m: 0.55}
-    until: {box_gap_above_m: 0.45, timeout_s: 10}
+    until: {box_clear_m: 0.45, timeout_s: 10}
   - name: beside_right_turn_back
     behaviour: turn
     modes: {y: D}
@@ -368,7 +380,7 @@ phases:
     behaviour: back_off
     modes: {s: P}
     params: {hand_spread_m: -0.09, hand_down_m: 0.55}
-    until: {box_gap_above_m: 0.45, timeout_s: 10}
+    until: {box_clear_m: 0.45, timeout_s: 10}
   - name: beside_left_turn_back
     behaviour: turn
     modes: {y: D}

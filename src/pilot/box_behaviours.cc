@@ -49,11 +49,11 @@ void PushPosture::Declare(Schema* k) {
 }
 
 void PushPosture::Apply(double shift_m, double lift_m, double weight, Intent* in,
-                        const std::array<double, kArms>& reach_m) const {
+                        const std::array<double, kArms>& reach_m, double narrow_m) const {
   const HumanArm arm;
   for (int side = 0; side < kArms; ++side) {
     // Shifting both hands left moves the left hand outward and the right hand inward.
-    const double outward = spread_m + (side == 0 ? shift_m : -shift_m);
+    const double outward = spread_m - narrow_m + (side == 0 ? shift_m : -shift_m);
     const HandTarget t{weight * (forward_m + reach_m[side]), weight * outward, down_m - weight * lift_m};
     const auto q = ArmAnglesFor(arm, side, weight > 0.0 ? t : HandTarget{});
     for (int j = 0; j < kArmJoints; ++j) in->arm_q_rad[side][j] = q[j];
@@ -121,10 +121,12 @@ void LineUp::Declare(Schema* k, LineUp* b) {
   k->Number("params.done_gap_m", &b->done_gap_m_, -0.1, 0.3);
   k->Enum("params.done_at", &b->done_at_, {"touch", "stance"});
   k->Bool("params.mind_reach", &b->mind_reach_);
+  k->Number("params.max_turn_rate_rad_s", &b->max_turn_rate_rad_s_, 0.0, 10.0);
 }
 
 void LineUp::Start(const Observation& o) {
   yaw_cmd_ = o.self.phi_h_rad;
+  heading_cmd_ = o.robot.yaw_rad;
   last_t_ = o.time_s;
   stage_ = Stage::kGoto;
   creep_start_s_ = -1.0;
@@ -185,7 +187,13 @@ void LineUp::Act(const Observation& o, double, Intent* in) {
     if (creep_start_s_ < 0.0) creep_start_s_ = o.time_s;
     done_ = done_ || FaceGap(o, face_) < done_gap_m_;
   }
-  in->yaw_rad = SteerTorso(o, &yaw_cmd_, want, k_y_, steer_lead_, yaw_gain_per_s_, dt);
+  if (max_turn_rate_rad_s_ > 0.0) {
+    const double step = max_turn_rate_rad_s_ * dt;
+    heading_cmd_ = WrapAngle(heading_cmd_ + std::clamp(WrapAngle(want - heading_cmd_), -step, step));
+  } else {
+    heading_cmd_ = want;
+  }
+  in->yaw_rad = SteerTorso(o, &yaw_cmd_, heading_cmd_, k_y_, steer_lead_, yaw_gain_per_s_, dt);
   in->lean_rad = std::clamp(lean, -0.1, 0.1);
   // Arms drawn in while manoeuvring next to the box, out again for the creep.
   const double out = creep_start_s_ < 0.0 ? 0.0 : std::min(1.0, (o.time_s - creep_start_s_) / 0.5);
@@ -321,6 +329,8 @@ void PushStroke::Declare(Schema* k, PushStroke* b) {
   k->Number("params.max_offset_m", &b->max_offset_m_, 0.0, 0.1);
   k->Number("params.centre_rate_per_s", &b->centre_rate_per_s_, 0.0, 10.0);
   k->Number("params.max_shift_m", &b->max_shift_m_, 0.0, 0.15);
+  k->Number("params.edge_margin_m", &b->edge_margin_m_, 0.0, 0.15);
+  k->Number("params.max_narrow_m", &b->max_narrow_m_, 0.0, 0.1);
   k->Number("params.max_angle_rad", &b->max_angle_rad_, 0.0, 0.5);
   k->Number("params.lift_m", &b->lift_m_, 0.0, 0.3);
   k->Number("params.k_y", &b->k_y_, 0.1, 10.0);
@@ -343,6 +353,7 @@ void PushStroke::Start(const Observation& o) {
   box_y0_ = o.box.y_m;
   offset0_m_ = HandOffset(o);
   shift_m_ = 0.0;
+  narrow_m_ = 0.0;
   heading_cmd_ = o.robot.yaw_rad;
   const double turn = WrapAngle(PathHeading(o, lookahead_m_, pre_slot_m_, min_ahead_m_) - BoxPushHeading(o));
   turn_sign_ = std::abs(turn) <= turn_tol_rad_ ? 0 : (turn > 0.0 ? 1 : -1);
@@ -387,7 +398,11 @@ void PushStroke::Act(const Observation& o, double, Intent* in) {
   }
   shift_m_ =
       std::clamp(shift_m_ - centre_rate_per_s_ * dt * (HandOffset(o) - want_offset), -max_shift_m_, max_shift_m_);
-  posture_.Apply(shift_m_, lift_m_, 1.0, in);
+  if (edge_margin_m_ > 0.0) {
+    const double over = OuterHandLateral(o) - (o.box_half_y_m - edge_margin_m_);
+    narrow_m_ = std::clamp(narrow_m_ + kShiftRatePerS * dt * over, 0.0, max_narrow_m_);
+  }
+  posture_.Apply(shift_m_, lift_m_, 1.0, in, {}, narrow_m_);
   // When to stop and re-plan.
   const double turn = WrapAngle(PathHeading(o, lookahead_m_, pre_slot_m_, min_ahead_m_) - box_heading);
   // A turning stroke is kept short: an off-centre push turns the box steadily for a few

@@ -22,8 +22,9 @@ struct PushPosture {
   double down_m = 0.45;
   double spread_m = -0.06;  // both hands outward (negative: in toward the midline)
   void Declare(Schema* k);
-  void Apply(double shift_m, double lift_m, double weight, Intent* in,
-             const std::array<double, kArms>& reach_m = {}) const;
+  // narrow_m draws both hands in toward each other (on top of spread_m).
+  void Apply(double shift_m, double lift_m, double weight, Intent* in, const std::array<double, kArms>& reach_m = {},
+             double narrow_m = 0.0) const;
 };
 
 // Drives (P/P) to a stance behind the box's pushed face, offset sideways toward the side
@@ -77,6 +78,10 @@ class LineUp final : public Behaviour {
   // heading with the torso square), so drive forward or back, whichever heading the torso
   // can reach (the nearer if both); and square up no further than it can.
   bool mind_reach_ = false;
+  // The heading asked for turns toward the one wanted at most this fast (0: at once). A
+  // turn on the spot asked for at once spins the robot at ≈3 rad/s; braking that, a wheel
+  // slips, the odometry runs away and the robot falls.
+  double max_turn_rate_rad_s_ = 0.0, heading_cmd_ = 0.0;
   bool done_ = false;
   double yaw_cmd_ = 0.0, last_t_ = 0.0, offset_m_ = 0.0, creep_start_s_ = -1.0;
   Stage stage_ = Stage::kGoto;
@@ -174,6 +179,10 @@ class PushStroke final : public Behaviour {
   double max_curvature_per_m_ = 0.4, heading_cmd_ = 0.0;
   double shift_gain_m_per_rad_ = 0.0, shift_damping_m_s_per_rad_ = 0.0, max_offset_m_ = 0.03;
   double centre_rate_per_s_ = 0.0, max_shift_m_ = 0.08, shift_m_ = 0.0;
+  // Keep the outer hand this far inside the face's edge by drawing the hands together
+  // (0: off): a hand at the edge slides round the corner onto the side face, and the
+  // other hand alone then turns the box the wrong way. At most max_narrow_m.
+  double edge_margin_m_ = 0.0, max_narrow_m_ = 0.05, narrow_m_ = 0.0;
   double k_y_ = 1.5, yaw_gain_per_s_ = 1.0, steer_lead_ = 0.3;
   double yaw_cmd_ = 0.0, last_t_ = 0.0, box_x0_ = 0.0, box_y0_ = 0.0, offset0_m_ = 0.0;
   int turn_sign_ = 0;  // +1 turning left, −1 right, 0 a straight stroke

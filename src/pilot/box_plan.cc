@@ -51,6 +51,18 @@ double HandGap(const Observation& o) {
   return gap;
 }
 
+double HandClearance(const Observation& o) {
+  const double c = std::cos(o.box.yaw_rad), s = std::sin(o.box.yaw_rad);
+  double clear = 1e9;
+  for (const auto& hand : o.hand_m) {
+    const double dx = hand[0] - o.box.x_m, dy = hand[1] - o.box.y_m;
+    const double bx = c * dx + s * dy, by = -s * dx + c * dy;  // box frame
+    clear = std::min(
+        clear, std::hypot(std::max(0.0, std::abs(bx) - o.box_half_x_m), std::max(0.0, std::abs(by) - o.box_half_y_m)));
+  }
+  return clear;
+}
+
 BoxFace BoxFaceNamed(const std::string& name) {
   return name == "right" ? BoxFace::kRight : (name == "left" ? BoxFace::kLeft : BoxFace::kBack);
 }
@@ -80,6 +92,14 @@ double HandOffset(const Observation& o) {
   PushedFace(o, &cx, &cy, &nx, &ny);
   const double mx = 0.5 * (o.hand_m[0][0] + o.hand_m[1][0]), my = 0.5 * (o.hand_m[0][1] + o.hand_m[1][1]);
   return -ny * (mx - cx) + nx * (my - cy);
+}
+
+double OuterHandLateral(const Observation& o) {
+  double cx, cy, nx, ny;
+  PushedFace(o, &cx, &cy, &nx, &ny);
+  double outer = 0.0;
+  for (const auto& hand : o.hand_m) outer = std::max(outer, std::abs(-ny * (hand[0] - cx) + nx * (hand[1] - cy)));
+  return outer;
 }
 
 double CaughtAtMouth(const Observation& o, const BayView& bay, int side, double within_m) {

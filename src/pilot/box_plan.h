@@ -33,6 +33,11 @@ double PathHeading(const Observation& o, double lookahead_m, double pre_slot_m =
 // Distance from the nearer robot hand to the pushed face's plane (negative: pressing in), m.
 double HandGap(const Observation& o);
 
+// Distance from the nearer robot hand to the box's footprint, whichever face is nearest
+// (0 touching or above it), m. Backing away from a side face, the pushed face's plane
+// (HandGap) says nothing.
+double HandClearance(const Observation& o);
+
 // A face of the box to push, in the pusher's words: its back (the pushed face, the push
 // heading its normal), or its right or left side as seen from behind it (pushing the right
 // side moves the box to its left). The heading a push on that face drives the box, how deep
@@ -46,6 +51,8 @@ double FaceGap(const Observation& o, BoxFace face);
 // Lateral offset of the hands' midpoint from the pushed face's centre, in the box's frame
 // (left of the push direction positive), m.
 double HandOffset(const Observation& o);
+// How far the outer hand is from the pushed face's centre line, along the face, m.
+double OuterHandLateral(const Observation& o);
 
 // The bay as the pilot sees it: its inner half-width, how far its mouth (the side walls'
 // open ends) lies before the seat, and the side walls' thickness, m.

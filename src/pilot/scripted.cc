@@ -26,6 +26,7 @@ void DeclareUntil(Schema* k, const std::string& p, Until* u) {
   k->Number(p + ".speed_below", &u->speed_below, 0.0, 100.0);
   k->Number(p + ".box_gap_below_m", &u->box_gap_below_m, -1.0, 10.0);
   k->Number(p + ".box_gap_above_m", &u->box_gap_above_m, 0.0, 10.0);
+  k->Number(p + ".box_clear_m", &u->box_clear_m, 0.0, 10.0);
   k->Number(p + ".box_seated_m", &u->box_seated_m, 0.0, 1.0);
   k->Number(p + ".box_seated_yaw_rad", &u->box_seated_yaw_rad, 0.0, 1.0);
   k->Number(p + ".box_still_s", &u->box_still_s, 0.0, 1e5);
@@ -187,6 +188,7 @@ bool ScriptedPilot::Holds(const Until& u, const Observation& obs) const {
   check(u.speed_below >= 0.0, std::abs(obs.robot_speed_m_s) < u.speed_below);
   check(u.box_gap_below_m > -1e9, HandGap(obs) < u.box_gap_below_m);
   check(u.box_gap_above_m >= 0.0, HandGap(obs) > u.box_gap_above_m);
+  check(u.box_clear_m >= 0.0, HandClearance(obs) > u.box_clear_m);
   check(u.box_seated_m >= 0.0, SeenSeated(obs, u.box_seated_m, u.box_seated_yaw_rad));
   // "Not moving" counts from the phase's start at the earliest.
   check(u.box_still_s >= 0.0, obs.time_s - std::max(box_moved_s_, phase_start_s_) >= u.box_still_s);

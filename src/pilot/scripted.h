@@ -43,6 +43,7 @@ struct Until {
   int latched = -1;                  // the grip on the bar is closed (1) or open (0); −1: not set
   bool latched_value = false;        // as read (latched is set from it when the key is present)
   double box_gap_above_m = -1.0;     // both hands are farther than this from the pushed face
+  double box_clear_m = -1.0;         // ... from the box, whichever face is nearest (after a side nudge)
   bool behaviour_done = false;       // the behaviour says its job is done (e.g. a push stroke ended)
   bool behaviour_jammed = false;     // the behaviour feels its push blocked (a push stroke's jam)
   double timeout_s = -1.0;           // ends the phase whatever the rest say

@@ -124,6 +124,26 @@ TEST(BoxPlanTest, SideFacesForANudge) {
   EXPECT_EQ(BoxFaceNamed("back"), BoxFace::kBack);
 }
 
+TEST(BoxPlanTest, ClearanceFromWhicheverFaceIsNearest) {
+  // Box at the origin facing +x, hands beside its right face (y = −0.15) after a nudge: the
+  // pushed face's plane (x = −0.2) is behind the hands, so HandGap stays negative however
+  // far the robot backs away sideways; the clearance is the distance to the right face.
+  Observation o = View(0.0, 0.0, 0.0, 0.0, -0.35);
+  o.slot = {3.0, 0.0, 0.0};
+  o.hand_m[0] = {0.05, -0.25, 0.3};
+  o.hand_m[1] = {-0.05, -0.45, 0.3};
+  EXPECT_LT(HandGap(o), 0.0);
+  EXPECT_NEAR(HandClearance(o), 0.10, 1e-12);
+  // Off a corner: the distance to the corner. Turned 90°, the same hands face its back.
+  o.hand_m[0] = {-0.23, -0.19, 0.3};
+  EXPECT_NEAR(HandClearance(o), 0.05, 1e-12);
+  o.box.yaw_rad = 0.5 * kPi;
+  o.hand_m[0] = {0.05, -0.25, 0.3};
+  EXPECT_NEAR(HandClearance(o), 0.05, 1e-9);
+  o.hand_m[0] = {0.0, 0.1, 0.3};  // over the footprint
+  EXPECT_DOUBLE_EQ(HandClearance(o), 0.0);
+}
+
 TEST(BoxPlanTest, CaughtAtTheBaysMouth) {
   // Slot at the origin facing +x: the bay is 0.38 m wide, its mouth 0.22 m before the seat.
   // A box centred on the axis with its front face at the mouth touches neither wall's end
@@ -299,6 +319,51 @@ TEST(BoxBehaviourTest, PushStrokeStallsWhenTheRobotPitchesOnAStillBox) {
     EXPECT_EQ(b->Done(), pitch > 0.2) << pitch;
     EXPECT_EQ(b->Jammed(), pitch > 0.2) << pitch;
   }
+}
+
+TEST(BoxBehaviourTest, PushStrokeDrawsTheHandsInToKeepTheOuterOneOffTheEdge) {
+  // Hands 0.2 m apart, their midpoint 4 cm left of the face's centre: the left hand is
+  // 0.14 m out on a 0.15 m half-face, inside edge_margin_m (3.5 cm) of the edge. The stroke
+  // draws both hands in (their outward targets sum smaller) and leaves the midpoint, the
+  // lever that turns the box, where it was; centred (outer hand 0.10 m out) it does not.
+  const auto spread_sum = [](const Intent& in) {
+    const HumanArm arm;
+    return HandFor(arm, 0, in.arm_q_rad[0]).outward_m + HandFor(arm, 1, in.arm_q_rad[1]).outward_m;
+  };
+  for (const double hand_y : {0.04, 0.0}) {
+    auto edge = Make("push_stroke", "{edge_margin_m: 0.035, max_narrow_m: 0.05, stuck_s: 0}");
+    auto plain = Make("push_stroke", "{stuck_s: 0}");
+    Observation a = View(0.7, 0.0, 0.0, 0.48, hand_y), b = a;
+    a.slot = b.slot = {3.0, 0.0, 0.0};
+    const Intent narrowed = ActFor(edge.get(), &a, 0.5);
+    const Intent wide = ActFor(plain.get(), &b, 0.5);
+    if (hand_y > 0.0) {
+      // 2/s × 2.5 cm over the limit for 0.5 s: drawn in 2.5 cm each side.
+      EXPECT_NEAR(spread_sum(wide) - spread_sum(narrowed), 0.05, 0.005);
+    } else {
+      EXPECT_NEAR(spread_sum(wide), spread_sum(narrowed), 1e-9);
+    }
+    const HumanArm arm;
+    const double mid_narrowed =
+        HandFor(arm, 0, narrowed.arm_q_rad[0]).outward_m - HandFor(arm, 1, narrowed.arm_q_rad[1]).outward_m;
+    const double mid_wide = HandFor(arm, 0, wide.arm_q_rad[0]).outward_m - HandFor(arm, 1, wide.arm_q_rad[1]).outward_m;
+    EXPECT_NEAR(mid_narrowed, mid_wide, 1e-9) << hand_y;
+  }
+}
+
+TEST(BoxBehaviourTest, LineUpTurnsTowardTheStanceNoFasterThanItsRate) {
+  // The stance lies 73° to the robot's left: asked at once, the torso swings 0.4 rad in the
+  // first step (the robot would spin at ~3 rad/s); with max_turn_rate_rad_s 1 the heading
+  // asked for has turned only 0.1 rad after 0.1 s.
+  auto fast = Make("line_up");
+  auto slow = Make("line_up", "{max_turn_rate_rad_s: 1.0}");
+  Observation a = View(0.7, 0.5, 0.0), b = a;
+  a.slot = b.slot = {3.0, 0.5, 0.0};
+  const Intent quick = ActFor(fast.get(), &a, 0.1);
+  const Intent limited = ActFor(slow.get(), &b, 0.1);
+  EXPECT_GT(quick.yaw_rad, 0.3);
+  EXPECT_GT(limited.yaw_rad, 0.0);
+  EXPECT_LT(limited.yaw_rad, 0.06);
 }
 
 TEST(BoxBehaviourTest, ParametersAreChecked) {
