@@ -81,6 +81,16 @@ add_test(NAME baseline_catalogue COMMAND dlmsim baseline --check ${CMAKE_SOURCE_
   --scenarios ${CMAKE_SOURCE_DIR}/scenarios --jobs 2)
 set_tests_properties(baseline_catalogue PROPERTIES LABELS scenario TIMEOUT 600 RUN_SERIAL TRUE)
 
+# The slotting pilot over the operator's variability (issue 6: "each box scenario passes
+# with 10 pilot seeds"): the 10.5 kg box at both destinations × seeds 1-10 with motor noise
+# and sway on (scenarios/batches/slot_seeds_10.5kg.yaml), as one `--jobs 2` batch; fails
+# unless all 20 pass (the batch's exit code). ~2.5 min wall on 2 cores, alone (RUN_SERIAL:
+# the batch uses both cores). The full six-scenario sweep, slot_seeds.yaml, is measured
+# (README, Figures) but not run here: its 6.5 min would take CI past 30 min.
+add_test(NAME slot_seed_sweep COMMAND dlmsim batch ${CMAKE_SOURCE_DIR}/scenarios/batches/slot_seeds_10.5kg.yaml
+  --jobs 2 --out ${CMAKE_CURRENT_BINARY_DIR}/slot_seed_sweep)
+set_tests_properties(slot_seed_sweep PROPERTIES LABELS scenario TIMEOUT 1500 RUN_SERIAL TRUE)
+
 # Rooms that keep their own test list (tests/<room>/CMakeLists.txt).
 foreach(room render batch)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${room}/CMakeLists.txt)

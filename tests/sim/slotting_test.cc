@@ -1,9 +1,10 @@
 // Box slotting (paper §V-A, Fig. 5): the closed-loop pilot generalises — the same pilot file
 // slots the box with the mass, friction, slot pose and robot start changed — and its mode use
 // is the paper's: π_s(P) before contact, π_s(D) while pushing. (Pilot seeds: the slotting
-// pilot has no variability of its own, so seeds alone change nothing; its success rate with
-// variability on is measured by scenarios/batches/slot_seeds.yaml, not asserted here, beyond
-// two seeds that need the recovery from a box caught at the bay's mouth.)
+// pilot has no variability of its own, so seeds alone change nothing; with variability on,
+// the 10.5 kg box must slot at both destinations with all ten seeds — the ctest
+// slot_seed_sweep, tests/CMakeLists.txt — and two seeds that need the recovery from a box
+// caught at the bay's mouth are cases here.)
 #include <cmath>
 #include <string>
 #include <vector>
