@@ -41,6 +41,16 @@ void PushedFace(const Observation& o, double* cx, double* cy, double* nx, double
   *cy = o.box.y_m - o.box_half_x_m * *ny;
 }
 
+// Distance from a point given in the box's frame to its footprint (0 inside), m.
+double FootprintDistance(const Observation& o, double bx, double by) {
+  return std::hypot(std::max(0.0, std::abs(bx) - o.box_half_x_m), std::max(0.0, std::abs(by) - o.box_half_y_m));
+}
+
+// A point's offset along the pushed face from its centre (left of the push positive), m.
+double AlongFace(double x, double y, double cx, double cy, double nx, double ny) {
+  return -ny * (x - cx) + nx * (y - cy);
+}
+
 }  // namespace
 
 double HandGap(const Observation& o) {
@@ -57,8 +67,7 @@ double HandClearance(const Observation& o) {
   for (const auto& hand : o.hand_m) {
     const double dx = hand[0] - o.box.x_m, dy = hand[1] - o.box.y_m;
     const double bx = c * dx + s * dy, by = -s * dx + c * dy;  // box frame
-    clear = std::min(
-        clear, std::hypot(std::max(0.0, std::abs(bx) - o.box_half_x_m), std::max(0.0, std::abs(by) - o.box_half_y_m)));
+    clear = std::min(clear, FootprintDistance(o, bx, by));
   }
   return clear;
 }
@@ -91,14 +100,14 @@ double HandOffset(const Observation& o) {
   double cx, cy, nx, ny;
   PushedFace(o, &cx, &cy, &nx, &ny);
   const double mx = 0.5 * (o.hand_m[0][0] + o.hand_m[1][0]), my = 0.5 * (o.hand_m[0][1] + o.hand_m[1][1]);
-  return -ny * (mx - cx) + nx * (my - cy);
+  return AlongFace(mx, my, cx, cy, nx, ny);
 }
 
 double OuterHandLateral(const Observation& o) {
   double cx, cy, nx, ny;
   PushedFace(o, &cx, &cy, &nx, &ny);
   double outer = 0.0;
-  for (const auto& hand : o.hand_m) outer = std::max(outer, std::abs(-ny * (hand[0] - cx) + nx * (hand[1] - cy)));
+  for (const auto& hand : o.hand_m) outer = std::max(outer, std::abs(AlongFace(hand[0], hand[1], cx, cy, nx, ny)));
   return outer;
 }
 
@@ -114,8 +123,7 @@ double CaughtAtMouth(const Observation& o, const BayView& bay, int side, double 
   for (int k = 0; k <= 2; ++k) {
     const double px = -bay.mouth_m - v.along_m, py = side * (bay.half_width_m + 0.5 * k * bay.wall_m) - v.lateral_m;
     const double bx = c * px + s * py, by = -s * px + c * py;
-    dist = std::min(
-        dist, std::hypot(std::max(0.0, std::abs(bx) - o.box_half_x_m), std::max(0.0, std::abs(by) - o.box_half_y_m)));
+    dist = std::min(dist, FootprintDistance(o, bx, by));
   }
   return within_m - dist;
 }

@@ -140,15 +140,22 @@ ScriptedPilot::ScriptedPilot(const PilotSpec& spec, const PilotSettings& setting
   }
 }
 
+namespace {
+
+// A phase is known by its name, or by its behaviour's when it has none.
+const std::string& PhaseLabel(const PhaseSpec& p) { return p.name.empty() ? p.behaviour : p.name; }
+
+}  // namespace
+
 std::vector<std::string> ScriptedPilot::PhaseNames() const {
   std::vector<std::string> names;
-  for (const PhaseSpec& p : phases_) names.push_back(p.name.empty() ? p.behaviour : p.name);
+  for (const PhaseSpec& p : phases_) names.push_back(PhaseLabel(p));
   return names;
 }
 
 const std::string& ScriptedPilot::phase_name() const {
   if (phase_ < 0 || finished()) return done_name_;
-  return phases_[phase_].name.empty() ? phases_[phase_].behaviour : phases_[phase_].name;
+  return PhaseLabel(phases_[phase_]);
 }
 
 void ScriptedPilot::StartPhase(int i, const Observation& obs) {
