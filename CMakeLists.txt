@@ -14,6 +14,10 @@ option(DLMSIM_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitiz
 if(DLMSIM_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    # UBSan checks our code, not the third-party templates it inlines (cmake/ubsan_ignore.txt).
+    add_compile_options(-fsanitize-ignorelist=${CMAKE_SOURCE_DIR}/cmake/ubsan_ignore.txt)
+  endif()
 endif()
 option(DLMSIM_FUZZ "Build the libFuzzer targets of tests/fuzz (clang++; see tools/fuzz)" OFF)
 

@@ -13,13 +13,14 @@ set(TEST_DEFS
 add_custom_target(dlmsim_unit_tests)
 add_dependencies(dlmsim_unit_tests dlmsim_models)
 
-# Test code is glue around the libraries it tests, which keep the build type's -O3: unoptimised
-# it compiles 30-40 % faster (cli_test.cc 12.2 → 7.6 s of CPU, scenario_test.cc 18.2 → 7.8 s),
-# and the suite's run time is spent inside the libraries and the dlmsim binary. -O0 rather than
-# -O1: GCC 12's flow warnings (-Warray-bounds, -Wrestrict in std::string's operator+) misfire at
-# -O1 and need no silencing at -O0.
+# Test code is glue around the libraries it tests, which keep the build type's optimisation
+# (-O3, or the sanitizer build's -O1): unoptimised it compiles 30-60 % faster (cli_test.cc
+# 12.2 → 7.6 s of CPU, scenario_test.cc 18.2 → 7.8 s; lqr_test.cc under clang's sanitizers
+# 48 → 30 s), and the suite's run time is spent inside the libraries and the dlmsim binary.
+# -O0 rather than -O1: GCC 12's flow warnings (-Warray-bounds, -Wrestrict in std::string's
+# operator+) misfire at -O1 and need no silencing at -O0. ASan checks -O0 code as well.
 function(dlmsim_test_code_options target)
-  target_compile_options(${target} PRIVATE $<$<CONFIG:Release>:-O0>)
+  target_compile_options(${target} PRIVATE $<$<CONFIG:Release,RelWithDebInfo>:-O0>)
 endfunction()
 
 # One precompiled header (tests/test_pch.h: gtest, gmock, nlohmann_json, Eigen, MuJoCo) for
