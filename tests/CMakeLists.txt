@@ -40,6 +40,9 @@ if(DLMSIM_TEST_PCH AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
   target_precompile_headers(dlmsim_test_pch PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/test_pch.h)
 endif()
 
+# ctest's COST for a slow test (tests with a higher cost start first): about its seconds.
+set(DLMSIM_SLOW_TEST_COST 20)
+
 # dlmsim_test(NAME SOURCES... LIBS libs... [LABELS labels...] [TIMEOUT s] [FIXTURES fixture]
 #             [SLOW_CASES regex])
 # SLOW_CASES: the cases (full gtest names, e.g. "^TenSeeds/") that also get the label slow.
@@ -78,13 +81,20 @@ function(dlmsim_test name)
   # gtest_discover_tests flattens PROPERTIES into one list, so two labels would become two
   # properties (and shift every pair after them): set the labels once ctest has the
   # discovered tests, from a file it includes after the discovery's own.
+  # Slow cases also get a COST, so that on a clean clone (no CTestCostData.txt yet) ctest -j2
+  # starts them first instead of leaving one to run alone at the end.
   set(labels_file ${CMAKE_CURRENT_BINARY_DIR}/${name}_labels.cmake)
+  set(cost "")
+  if("slow" IN_LIST T_LABELS)
+    set(cost " COST ${DLMSIM_SLOW_TEST_COST}")
+  endif()
   file(WRITE ${labels_file}
-    "if(${name}_TESTS)\n  set_tests_properties(\${${name}_TESTS} PROPERTIES LABELS \"${T_LABELS}\")\nendif()\n")
+    "if(${name}_TESTS)\n  set_tests_properties(\${${name}_TESTS} PROPERTIES LABELS \"${T_LABELS}\"${cost})\nendif()\n")
   if(T_SLOW_CASES)
     file(APPEND ${labels_file}
       "foreach(t IN LISTS ${name}_TESTS)\n  if(t MATCHES \"${T_SLOW_CASES}\")\n"
-      "    set_tests_properties(\${t} PROPERTIES LABELS \"${T_LABELS};slow\")\n  endif()\nendforeach()\n")
+      "    set_tests_properties(\${t} PROPERTIES LABELS \"${T_LABELS};slow\" COST ${DLMSIM_SLOW_TEST_COST})\n"
+      "  endif()\nendforeach()\n")
   endif()
   set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${labels_file})
   if("unit" IN_LIST T_LABELS)
@@ -156,7 +166,7 @@ set_tests_properties(check_urdf PROPERTIES LABELS unit PASS_REGULAR_EXPRESSION "
 # catalogue: run_helpers::CatalogueRun) rather than run it again.
 add_test(NAME baseline_catalogue COMMAND dlmsim baseline --check ${CMAKE_SOURCE_DIR}/results/baseline.json
   --scenarios ${CMAKE_SOURCE_DIR}/scenarios --jobs 2 --batch-dir ${DLMSIM_CATALOGUE_DIR})
-set_tests_properties(baseline_catalogue PROPERTIES LABELS "scenario;slow" TIMEOUT 600 RUN_SERIAL TRUE
+set_tests_properties(baseline_catalogue PROPERTIES LABELS "scenario;slow" TIMEOUT 600 RUN_SERIAL TRUE COST 80
   FIXTURES_SETUP catalogue)
 
 # The slotting pilot over the operator's variability (issue 6: "each box scenario passes
@@ -167,7 +177,7 @@ set_tests_properties(baseline_catalogue PROPERTIES LABELS "scenario;slow" TIMEOU
 # (README, Figures) but not run here: its 6.5 min would take CI past 30 min.
 add_test(NAME slot_seed_sweep COMMAND dlmsim batch ${CMAKE_SOURCE_DIR}/scenarios/batches/slot_seeds_10.5kg.yaml
   --jobs 2 --out ${CMAKE_CURRENT_BINARY_DIR}/slot_seed_sweep)
-set_tests_properties(slot_seed_sweep PROPERTIES LABELS "scenario;slow" TIMEOUT 1500 RUN_SERIAL TRUE)
+set_tests_properties(slot_seed_sweep PROPERTIES LABELS "scenario;slow" TIMEOUT 1500 RUN_SERIAL TRUE COST 170)
 
 # Rooms that keep their own test list (tests/<room>/CMakeLists.txt).
 foreach(room tasks render batch report live viewer)

@@ -8,7 +8,7 @@ dlmsim_test(batch_cli_test SOURCES batch_cli_test.cc LIBS nlohmann_json::nlohman
 # and the merge's HTML pages (batch merge --report) written.
 add_test(NAME batch_slurm COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slurm_test.sh
   $<TARGET_FILE:dlmsim> ${CMAKE_SOURCE_DIR})
-set_tests_properties(batch_slurm PROPERTIES LABELS slurm TIMEOUT 300 SKIP_RETURN_CODE 77)
+set_tests_properties(batch_slurm PROPERTIES LABELS slurm TIMEOUT 300 SKIP_RETURN_CODE 77 COST 15)
 
 # The regression baseline's comparison logic (src/batch/baseline.h); the catalogue run against
 # results/baseline.json is baseline_catalogue in tests/CMakeLists.txt.

@@ -12,4 +12,4 @@ target_compile_definitions(render_bench PRIVATE DLMSIM_SOURCE_DIR="${CMAKE_SOURC
 add_dependencies(render_bench dlmsim_models dlmsim)
 # Smoke test: the benchmark runs on a short clip (figures come from the full run, not asserted).
 add_test(NAME render_bench_smoke COMMAND render_bench --clip_s=0.3 --size=160x120)
-set_tests_properties(render_bench_smoke PROPERTIES LABELS "render;bench;slow" TIMEOUT 120)
+set_tests_properties(render_bench_smoke PROPERTIES LABELS "render;bench;slow" TIMEOUT 120 COST 10)
