@@ -8,8 +8,9 @@
 #include <CLI/CLI.hpp>
 
 #include "app/commands.h"
-#include "app/report.h"
+#include "app/interrupt.h"
 #include "app/live_command.h"
+#include "app/report.h"
 #include "batch/baseline.h"
 #include "batch/batch_command.h"
 #include "core/error.h"
@@ -41,6 +42,8 @@ int RunWithMedia(dlmsim::app::RunOptions run, dlmsim::render::VideoOptions video
   try {
     if (!video.out_path.empty()) {
       video.run_dir = run.out_dir;
+      const dlmsim::app::InterruptWatch interrupts;
+      video.stop_signal = interrupts.flag();
       const dlmsim::render::VideoStats stats = dlmsim::render::RenderVideo(video);
       if (!run.quiet) std::cout << dlmsim::render::DescribeVideo(video, stats) << "\n";
     }
@@ -93,6 +96,9 @@ int main(int argc, char** argv) {
   render_cmd->add_option("--size", render.size, "Frame size WxH, even (default: the scene's offscreen size, 1280x720)");
   render_cmd->add_option("--fps", render.fps, "Frames per second (default: the logged state rate, 30)");
   render_cmd->add_option("--preset", render.preset, "quality (MSAA, shadows, reflections; default) or preview (none)");
+  render_cmd->add_option("--from", render.from_s,
+                         "Start the clip at this simulated time, s (default: the run's start)");
+  render_cmd->add_option("--to", render.to_s, "End the clip at this simulated time, s (default: the run's end)");
 
   dlmsim::app::LiveOptions live;
   auto* live_cmd =
@@ -182,6 +188,9 @@ int main(int argc, char** argv) {
   try {
     if (*run_cmd) return RunWithMedia(run, run_video, run_plots);
     if (*render_cmd) {
+      // SIGINT/SIGTERM stop the render at its next frame; it removes its partial file.
+      const dlmsim::app::InterruptWatch interrupts;
+      render.stop_signal = interrupts.flag();
       const dlmsim::render::VideoStats stats = dlmsim::render::RenderVideo(render);
       std::cout << dlmsim::render::DescribeVideo(render, stats) << "\n";
       return dlmsim::kExitPass;

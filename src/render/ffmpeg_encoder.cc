@@ -9,6 +9,7 @@
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
+#include <filesystem>
 
 #include "core/error.h"
 
@@ -37,6 +38,30 @@ std::string LastLine(int fd) {
 }  // namespace
 
 std::string TempVideoPath(const std::string& out_path) { return out_path + "." + std::to_string(::getpid()) + ".tmp"; }
+
+int RemoveStaleTempVideos(const std::string& out_path) {
+  namespace fs = std::filesystem;
+  const fs::path out(out_path);
+  const fs::path dir = out.has_parent_path() ? out.parent_path() : fs::path(".");
+  const std::string prefix = out.filename().string() + ".";
+  const std::string suffix = ".tmp";
+  int removed = 0;
+  std::error_code ec;
+  for (const auto& e : fs::directory_iterator(dir, ec)) {
+    const std::string name = e.path().filename().string();
+    if (name.size() <= prefix.size() + suffix.size() || name.compare(0, prefix.size(), prefix) != 0 ||
+        name.compare(name.size() - suffix.size(), suffix.size(), suffix) != 0)
+      continue;
+    const std::string pid_text = name.substr(prefix.size(), name.size() - prefix.size() - suffix.size());
+    if (pid_text.size() > 9 || pid_text.find_first_not_of("0123456789") != std::string::npos) continue;
+    const pid_t pid = static_cast<pid_t>(std::stol(pid_text));
+    // kill(pid, 0) fails with ESRCH only when no such process exists (EPERM: it does).
+    if (pid <= 0 || pid == ::getpid() || ::kill(pid, 0) == 0 || errno != ESRCH) continue;
+    std::error_code rm;
+    if (fs::remove(e.path(), rm)) ++removed;
+  }
+  return removed;
+}
 
 std::vector<std::string> FfmpegArgs(const EncoderSettings& s, const std::string& target) {
   const bool quality = s.preset == Preset::kQuality;
@@ -77,6 +102,7 @@ FfmpegEncoder::FfmpegEncoder(const EncoderSettings& s)
     : settings_(s),
       temp_path_(TempVideoPath(s.out_path)),
       frame_bytes_(static_cast<std::size_t>(s.width) * static_cast<std::size_t>(s.height) * 3) {
+  RemoveStaleTempVideos(s.out_path);
   {
     // Probe the output location before any work: a bad path is bad input, not an encoder failure.
     const int fd = ::open(temp_path_.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);

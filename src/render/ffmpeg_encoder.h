@@ -33,6 +33,9 @@ struct EncoderSettings {
 
 // The temp sibling a video is written to before it is renamed into place.
 std::string TempVideoPath(const std::string& out_path);
+// Removes the temp files of renders to `out_path` whose process is gone (one killed with
+// SIGKILL had no chance to): OUT.<pid>.tmp with no process <pid>. Returns how many.
+int RemoveStaleTempVideos(const std::string& out_path);
 
 // ffmpeg's argument vector for the settings, writing to `target` (exposed for tests).
 std::vector<std::string> FfmpegArgs(const EncoderSettings& s, const std::string& target);

@@ -46,6 +46,17 @@ void DrawGauge(int x, int y, int label_w, int bar_w, int h, double value, double
   mjr_rectangle(mjrRect{bar.left + half, bar.bottom, 1, h}, 1.0f, 1.0f, 1.0f, 1.0f);
 }
 
+// Width in pixels of `txt` in the normal font: mjr_label draws no text that does not fit its
+// rectangle, so every chip is sized from what it holds.
+int TextWidth(const char* txt, const mjrContext* con) {
+  int w = 0;
+  for (const char* c = txt; *c; ++c) {
+    const int i = static_cast<unsigned char>(*c);
+    if (i < 127) w += con->charWidth[i];
+  }
+  return w;
+}
+
 }  // namespace
 
 int FontScale(int height) {
@@ -190,9 +201,13 @@ void ScenePainter::DrawOverlay(const double* overlay, double time_s, const mjrRe
   mjr_overlay(mjFONT_NORMAL, mjGRID_TOPLEFT, vp, "time\nF_xH\nM_zH", values, con);
 
   // Mode chips, top right: the three mappings, P blue and D orange as in the paper.
+  // Chips scale with the frame but never below their text plus a little padding (at 640x360
+  // the frame's share is smaller than the font's glyphs, and the labels vanished).
   const int margin = std::max(2, vp.height / 60);
-  const int chip_w = std::min(std::max(60, vp.width / 12), (vp.width - 4 * margin) / 5);
-  const int chip_h = std::max(14, vp.height / 24);
+  const int pad = std::max(4, con->charHeight / 3);
+  const int text_w = std::max({TextWidth("pi_s D", con), TextWidth("L hand", con), TextWidth("F_xH", con)});
+  const int chip_w = std::max(text_w + 2 * pad, std::min(std::max(60, vp.width / 12), (vp.width - 4 * margin) / 5));
+  const int chip_h = std::max(con->charHeight + pad, vp.height / 24);
   const char* names[3] = {"pi_s", "pi_y", "pi_A"};
   const double modes[3] = {overlay[sim::kOverlayUs], overlay[sim::kOverlayUy], overlay[sim::kOverlayUa]};
   for (int k = 0; k < 3; ++k) {

@@ -74,6 +74,13 @@ void CheckVideoOptions(const VideoOptions& o) {
   int w = 0, h = 0;
   if (!o.size.empty()) ParseSize(o.size, &w, &h);
   ParsePreset(o.preset);
+  if (o.from_s != -1.0 && !(std::isfinite(o.from_s) && o.from_s >= 0.0)) {
+    throw InputError("--from: expected a simulated time in seconds >= 0, got " + std::to_string(o.from_s));
+  }
+  if (o.to_s != -1.0 && !(std::isfinite(o.to_s) && o.to_s > 0.0 && o.to_s > o.from_s)) {
+    throw InputError("--to: expected a simulated time in seconds after --from (or after 0), got " +
+                     std::to_string(o.to_s));
+  }
   if (o.fps < 0 || o.fps > kMaxFps) {
     throw InputError("--fps: expected an integer in [1, " + std::to_string(kMaxFps) + "], got " +
                      std::to_string(o.fps));
@@ -106,12 +113,15 @@ std::int64_t VideoFrameCount(double t0_s, double t_last_s, int fps) {
   return static_cast<std::int64_t>(std::floor((t_last_s - t0_s) * fps + 1e-6)) + 1;
 }
 
-std::vector<std::size_t> VideoFrameStates(const sim::StateFile& states, int fps) {
+std::vector<std::size_t> VideoFrameStates(const sim::StateFile& states, int fps, double from_s, double to_s) {
   const std::size_t n = states.header.frame_count;
   std::vector<std::size_t> out;
   if (n == 0) return out;
-  const double t0 = states.Frame(0)[0];
-  const std::int64_t frames = VideoFrameCount(t0, states.Frame(n - 1)[0], fps);
+  const double first = states.Frame(0)[0];
+  const double last = states.Frame(n - 1)[0];
+  const double t0 = from_s >= 0.0 ? std::clamp(from_s, first, last) : first;
+  const double t_end = to_s >= 0.0 ? std::clamp(to_s, t0, last) : last;
+  const std::int64_t frames = VideoFrameCount(t0, t_end, fps);
   out.reserve(static_cast<std::size_t>(frames));
   std::size_t j = 0;
   for (std::int64_t k = 0; k < frames; ++k) {
@@ -123,10 +133,15 @@ std::vector<std::size_t> VideoFrameStates(const sim::StateFile& states, int fps)
 }
 
 std::int64_t RenderFrames(RunRenderer* renderer, const sim::StateFile& states, int fps, FfmpegEncoder* encoder,
-                          ProgressLine* progress) {
-  const std::vector<std::size_t> schedule = VideoFrameStates(states, fps);
+                          ProgressLine* progress, const FrameRange& range) {
+  const std::vector<std::size_t> schedule = VideoFrameStates(states, fps, range.from_s, range.to_s);
   const auto start = std::chrono::steady_clock::now();
   for (std::size_t k = 0; k < schedule.size(); ++k) {
+    if (range.stop_signal && range.stop_signal->load() != 0) {
+      // The encoder's destructor, on the way out, stops ffmpeg and removes the partial file.
+      throw RuntimeError("render interrupted by signal " + std::to_string(range.stop_signal->load()) + " at frame " +
+                         std::to_string(k) + " of " + std::to_string(schedule.size()) + "; no video written");
+    }
     if (progress && progress->active() && k % 10 == 0) {
       const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
       char line[160];
@@ -162,6 +177,18 @@ VideoStats RenderVideo(const VideoOptions& o) {
   const sim::StateFile states = sim::ReadStateFile(states_path);
   const std::size_t n = states.header.frame_count;
   if (n == 0) throw InputError(states_path + ": holds no frames");
+  const double first_s = states.Frame(0)[0], last_s = states.Frame(n - 1)[0];
+  const auto span = [&] {
+    char text[96];
+    std::snprintf(text, sizeof(text), "the run's logged span [%.3f, %.3f] s", first_s, last_s);
+    return std::string(text);
+  };
+  if (o.from_s >= 0.0 && o.from_s > last_s) {
+    throw InputError("--from: expected a time within " + span() + ", got " + std::to_string(o.from_s));
+  }
+  if (o.to_s >= 0.0 && o.to_s < first_s) {
+    throw InputError("--to: expected a time within " + span() + ", got " + std::to_string(o.to_s));
+  }
 
   const std::string model_dir = o.model_dir.empty() ? DefaultModelDir() : o.model_dir;
   plant::ModelPtr model = plant::LoadModel(model_path);
@@ -184,7 +211,8 @@ VideoStats RenderVideo(const VideoOptions& o) {
   FfmpegEncoder encoder(es);
   RunRenderer renderer(std::move(model), model_path, model_dir + "/hmi.xml", states.header, rs);
   ProgressLine progress(stdout);
-  const std::int64_t frames = RenderFrames(&renderer, states, es.fps, &encoder, &progress);
+  const std::int64_t frames =
+      RenderFrames(&renderer, states, es.fps, &encoder, &progress, {o.from_s, o.to_s, o.stop_signal});
   progress.Clear();
   encoder.Finish();
 

@@ -5,6 +5,7 @@
 #ifndef DLMSIM_RENDER_VIDEO_H_
 #define DLMSIM_RENDER_VIDEO_H_
 
+#include <atomic>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -28,6 +29,11 @@ struct VideoOptions {
   std::string preset = "quality";  // quality | preview
   std::string model_dir;           // holds hmi.xml; empty: the build's models/
   std::string ffmpeg = "ffmpeg";   // program, searched on PATH
+  double from_s = -1.0;            // the clip's first and last simulated times (-1: the run's)
+  double to_s = -1.0;
+  // Set by SIGINT/SIGTERM (app::InterruptWatch::flag): the render stops at its next frame,
+  // removes its partial file and throws RuntimeError. Null: not watched.
+  const std::atomic<int>* stop_signal = nullptr;
 };
 
 struct VideoStats {
@@ -40,20 +46,30 @@ struct VideoStats {
 void ParseSize(const std::string& text, int* width, int* height);
 // "quality" | "preview". InputError otherwise.
 Preset ParsePreset(const std::string& text);
-// The checks that need no run: size, preset, fps, and a writable FILE.mp4 in an existing
-// directory. `dlmsim run --video` calls it before simulating. InputError on bad input.
+// The checks that need no run: size, preset, fps, the clip's times, and a writable FILE.mp4
+// in an existing directory. `dlmsim run --video` calls it before simulating. InputError on
+// bad input.
 void CheckVideoOptions(const VideoOptions& o);
 
 // Number of video frames for logged states spanning [t0_s, t_last_s] at `fps`.
 std::int64_t VideoFrameCount(double t0_s, double t_last_s, int fps);
-// The logged state each video frame shows: frame k, the last state at or before t0 + k / fps.
-std::vector<std::size_t> VideoFrameStates(const sim::StateFile& states, int fps);
+// The logged state each video frame shows: frame k, the last state at or before t0 + k / fps,
+// where t0 is the first logged time, or from_s when given (>= 0); the frames end at the last
+// logged time, or at to_s when given.
+std::vector<std::size_t> VideoFrameStates(const sim::StateFile& states, int fps, double from_s = -1.0,
+                                          double to_s = -1.0);
 
 // The render loop: draws every video frame, reads it into an encoder buffer and queues it
 // (the encoder's process encodes while the next frame renders). Returns the frame count.
-// `progress`, when given, shows the frames done and the rate on a terminal.
+// `progress`, when given, shows the frames done and the rate on a terminal. The frames are
+// those of VideoFrameStates(states, fps, from_s, to_s). RuntimeError when `stop_signal` is set.
+struct FrameRange {
+  double from_s = -1.0;
+  double to_s = -1.0;
+  const std::atomic<int>* stop_signal = nullptr;
+};
 std::int64_t RenderFrames(RunRenderer* renderer, const sim::StateFile& states, int fps, FfmpegEncoder* encoder,
-                          ProgressLine* progress = nullptr);
+                          ProgressLine* progress = nullptr, const FrameRange& range = {});
 
 // Renders o.run_dir to o.out_path. InputError (exit 2) for bad input, RuntimeError (exit 3)
 // when the encoder fails or is missing; the output file exists only on success.

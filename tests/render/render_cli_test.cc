@@ -272,6 +272,10 @@ TEST_F(RenderCli, BadInputIsExit2WithOneLine) {
       {{"render", run(), "--out", dir() + "/no/such/dir/a.mp4"}, "does not exist"},
       {{"render", run(), "--out", dir() + "/a.mkv"}, ".mp4"},
       {{"render", run(), "--out", dir() + "/a.mp4", "--fps", "1000"}, "--fps"},
+      {{"render", run(), "--out", dir() + "/a.mp4", "--from", "-2"}, "--from"},
+      {{"render", run(), "--out", dir() + "/a.mp4", "--from", "1.5", "--to", "1"}, "--to"},
+      {{"render", run(), "--out", dir() + "/a.mp4", "--from", "30"}, "--from: expected a time within the run's"},
+      {{"render", run(), "--out", dir() + "/a.mp4", "--to", "nan"}, "--to"},
   };
   for (const auto& c : cases) {
     const Outcome o = Invoke(Cat({kBinary}, c.args), dir());
@@ -280,6 +284,76 @@ TEST_F(RenderCli, BadInputIsExit2WithOneLine) {
     EXPECT_THAT(o.err, HasSubstr(c.says));
   }
   EXPECT_FALSE(fs::exists(dir() + "/a.mp4"));
+}
+
+// At 640x360 the overlay's chips still hold their labels: white text pixels inside the mode
+// chips (top right) and the hand chips (bottom left). mjr_label draws no text that does not fit
+// its rectangle, so chips sized from the frame alone lost their labels at small sizes.
+TEST_F(RenderCli, OverlayLabelsStayLegibleAt640x360) {
+  const std::string video = dir() + "/small.mp4";
+  const Outcome o = Invoke({kBinary, "render", run(), "--out", video, "--size", "640x360", "--fps", "1"}, dir());
+  ASSERT_EQ(o.code, 0) << o.err;
+  const auto frames = DecodeFrames(video, 640, 360, dir());
+  ASSERT_FALSE(frames.empty());
+  const std::string& f = frames.front();
+  const auto white_in = [&](int x0, int x1, int y0, int y1) {  // y from the top
+    int n = 0;
+    for (int y = y0; y < y1; ++y) {
+      for (int x = x0; x < x1; ++x) {
+        const auto* p = reinterpret_cast<const unsigned char*>(f.data()) + 3 * (y * 640 + x);
+        if (p[0] > 200 && p[1] > 200 && p[2] > 200) ++n;
+      }
+    }
+    return n;
+  };
+  EXPECT_GT(white_in(440, 640, 0, 36), 60) << "mode chips without their labels";
+  EXPECT_GT(white_in(0, 140, 330, 360), 30) << "hand chips without their labels";
+}
+
+// A clip of a run: the frames of [from, to] only, the first one the state logged at `from`.
+TEST_F(RenderCli, FromAndToRenderAClipOfTheRun) {
+  const std::string video = dir() + "/clip.mp4";
+  const Outcome o = Invoke(
+      {kBinary, "render", run(), "--out", video, "--size", "64x48", "--fps", "10", "--from", "0.5", "--to", "1.5"},
+      dir());
+  ASSERT_EQ(o.code, 0) << o.err;
+  EXPECT_EQ(FfProbe(video, dir()).frames, 11);  // 0.5, 0.6, ..., 1.5 s
+  const dlmsim::sim::StateFile f = dlmsim::sim::ReadStateFile(run() + "/states.bin");
+  const std::vector<std::size_t> clip = dlmsim::render::VideoFrameStates(f, 10, 0.5, 1.5);
+  ASSERT_EQ(clip.size(), 11u);
+  EXPECT_NEAR(f.Frame(clip.front())[0], 0.5, 0.5 / f.header.rate_hz + 1e-9);
+  EXPECT_NEAR(f.Frame(clip.back())[0], 1.5, 1.0 / f.header.rate_hz + 1e-9);
+  // Only --to: from the run's start.
+  EXPECT_EQ(dlmsim::render::VideoFrameStates(f, 10, -1.0, 1.0).size(), 11u);
+}
+
+// SIGTERM (as SIGINT) mid-render stops it at the next frame: exit 3, one line, no video, no
+// temp file. (A background job of sh -c starts with SIGINT ignored, hence SIGTERM here.)
+// A render killed outright (SIGKILL) leaves its temp file; the next render there removes it.
+TEST_F(RenderCli, AnInterruptedRenderLeavesNoFileAndAKilledOnesLeftoverIsReplaced) {
+  const std::string video = dir() + "/interrupted.mp4";
+  const std::string script = "'" + kBinary + "' render '" + run() + "' --out '" + video + "' --fps 240 & pid=$!; " +
+                             "for i in $(seq 200); do ls '" + video +
+                             "'.*.tmp >/dev/null 2>&1 && break; sleep 0.02; done; " + "kill -TERM $pid; wait $pid";
+  const Outcome o = Invoke({"/bin/sh", "-c", script}, dir());
+  EXPECT_EQ(o.code, kExitRuntime) << o.err;
+  EXPECT_EQ(Lines(o.err), 1) << o.err;
+  EXPECT_THAT(o.err, HasSubstr("interrupted"));
+  for (const auto& e : fs::directory_iterator(dir())) {
+    EXPECT_THAT(e.path().filename().string(), ::testing::Not(HasSubstr("interrupted.mp4"))) << "left " << e.path();
+  }
+  // The leftover of a render whose process is gone (no pid is that large) is removed; that of
+  // a live process (this one) is not.
+  const std::string dead = video + ".999999999.tmp";
+  const std::string live = video + "." + std::to_string(::getpid()) + ".tmp";
+  std::ofstream(dead) << "partial";
+  std::ofstream(live) << "partial";
+  const Outcome again = Invoke({kBinary, "render", run(), "--out", video, "--size", "64x48", "--fps", "5"}, dir());
+  ASSERT_EQ(again.code, 0) << again.err;
+  EXPECT_TRUE(fs::exists(video));
+  EXPECT_FALSE(fs::exists(dead));
+  EXPECT_TRUE(fs::exists(live));
+  fs::remove(live);
 }
 
 TEST_F(RenderCli, MissingOrFailingEncoderIsExit3AndLeavesNoFile) {
