@@ -7,6 +7,8 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <optional>
+#include <set>
 #include <sstream>
 
 #include <mujoco/mujoco.h>
@@ -27,6 +29,33 @@
 
 namespace dlmsim::app {
 namespace {
+
+// The operator file a scenario names, read as the run would read it: a pilot YAML or a trace
+// CSV ('neutral' needs none). InputError naming the file, line and key.
+void CheckOperatorFile(const scenario::Scenario& s) {
+  if (s.pilot.empty() || s.pilot == "neutral") return;
+  if (std::filesystem::path(s.pilot).extension() == ".csv") {
+    pilot::ReadTraceFile(s.pilot);
+  } else {
+    pilot::MakePilot(s.pilot, s.operator_settings, s.seed);
+  }
+}
+
+// The run directory's own copy of its inputs: scenario.resolved.yaml and the pilot file (or
+// trace) it names, as pilot.yaml (pilot.csv), so the directory repeats the run from anywhere.
+void WriteRunInputs(const scenario::Scenario& s, const std::string& out_dir) {
+  std::string pilot_ref = s.pilot;
+  if (s.pilot != "neutral") {
+    pilot_ref = "pilot" + std::filesystem::path(s.pilot).extension().string();
+    const std::string copy = out_dir + "/" + pilot_ref;
+    const std::string tmp = copy + ".tmp";
+    std::error_code ec;
+    std::filesystem::copy_file(s.pilot, tmp, std::filesystem::copy_options::overwrite_existing, ec);
+    if (ec) throw RuntimeError(copy + ": cannot copy the pilot file " + s.pilot + " (" + ec.message() + ")");
+    RenameIntoPlace(tmp, copy);
+  }
+  WriteFileAtomic(out_dir + "/scenario.resolved.yaml", scenario::ResolvedScenarioYaml(s, pilot_ref));
+}
 
 // FNV-1a over the files that define the robot and world: a cheap, stable model hash.
 std::string ModelHash(const std::vector<std::string>& files) {
@@ -87,8 +116,17 @@ int RunCommand(const RunOptions& o) {
   const std::string path = o.scenario.empty() ? DefaultScenarioPath() : o.scenario;
   std::vector<std::string> overrides = o.overrides;
   if (!o.pilot.empty()) {
-    // --pilot names a file from where the command runs.
-    overrides.push_back("pilot=" + std::filesystem::absolute(o.pilot).lexically_normal().string());
+    // --pilot names a file from where the command runs; its error names the option, not the
+    // override it becomes.
+    std::error_code ec;
+    if (o.pilot == "neutral") {
+      overrides.push_back("pilot=neutral");
+    } else if (!std::filesystem::is_regular_file(o.pilot, ec)) {
+      throw InputError("--pilot: no pilot file " + Quoted(o.pilot) +
+                       " (expected 'neutral', a pilot YAML file or a recorded trace .csv)");
+    } else {
+      overrides.push_back("pilot=" + std::filesystem::absolute(o.pilot).lexically_normal().string());
+    }
   }
   if (o.until_s != -1.0 && !(o.until_s > 0.0 && o.until_s < 1e7)) {
     throw InputError("--until: expected a simulated time in seconds > 0, got " + std::to_string(o.until_s));
@@ -97,6 +135,8 @@ int RunCommand(const RunOptions& o) {
   const std::string name = scenario::ScenarioName(s);
   const std::string out_dir =
       o.out_dir.empty() ? ThisBuild().source_dir + "/results/" + name + "-" + UtcStamp() : o.out_dir;
+  std::error_code exists_ec;
+  const bool out_dir_existed = std::filesystem::exists(out_dir, exists_ec);
   EnsureWritableDir(out_dir);  // before the simulation starts: fail fast on a bad output
 
   const sim::Paths paths = sim::DefaultPaths();
@@ -113,7 +153,17 @@ int RunCommand(const RunOptions& o) {
   sim_options.out_dir = out_dir;  // log.csv, states.bin (and the trace) streamed as the run goes
   sim_options.trace_path = o.record_trace;
   sim_options.stop_signal = interrupts.flag();
-  sim::Simulation simulation(s, paths, sim_options);
+  // The set-up's own checks (the pilot or trace file, the model) refuse a run like the
+  // scenario's do: with no output directory left behind by it.
+  std::optional<sim::Simulation> simulation_slot;
+  try {
+    simulation_slot.emplace(s, paths, sim_options);
+  } catch (const InputError&) {
+    std::error_code rm;
+    if (!out_dir_existed) std::filesystem::remove_all(out_dir, rm);
+    throw;
+  }
+  sim::Simulation& simulation = *simulation_slot;
   if (!o.save_model.empty()) {
     char err[512] = "";
     const std::string tmp = o.save_model + ".tmp";
@@ -158,6 +208,7 @@ int RunCommand(const RunOptions& o) {
 
 int WriteRun(const RunOutput& o) {
   const scenario::Scenario& s = *o.scenario;
+  WriteRunInputs(s, o.out_dir);
   const sim::Simulation& simulation = *o.simulation;
   const sim::RunResult& r = *o.result;
   const std::string name = scenario::ScenarioName(s);
@@ -165,6 +216,7 @@ int WriteRun(const RunOutput& o) {
   Json j;
   j["scenario"] = name;
   j["scenario_file"] = s.file;
+  j["scenario_resolved"] = "scenario.resolved.yaml";  // beside this file: repeats the run
   j["verdict"] = r.error ? "error" : r.verdict.verdict;
   j["reason"] = r.error ? r.error_reason : r.verdict.reason;
   if (!s.expect.verdict.empty()) {
@@ -312,11 +364,20 @@ int ValidateCommand(const std::vector<std::string>& files) {
           const pilot::PilotSpec p = pilot::LoadPilotFile(f);
           kind = "pilot, " + std::to_string(p.phases.size()) + " phases";
         } else if (batch::IsBatchFile(f)) {
-          // Expanding loads every run's scenario with its overrides: all of it is checked.
+          // Expanding loads every run's scenario with its overrides: all of it is checked. The
+          // pilot and trace files the runs read are checked once each.
           const batch::Plan plan = batch::ExpandPlan({f}, {});
+          std::set<std::string> operators;
+          for (const auto& r : plan.runs) {
+            const scenario::Scenario s = scenario::LoadScenario(r.scenario_file, r.overrides);
+            if (operators.insert(s.pilot).second) CheckOperatorFile(s);
+          }
           kind = "batch, " + std::to_string(plan.runs.size()) + " runs";
         } else {
-          scenario::LoadScenario(f, {});
+          // Everything `run` checks before it simulates: the set-up of the run itself (the pilot
+          // or trace file, the model, the controllers), with no output written.
+          const scenario::Scenario s = scenario::LoadScenario(f, {});
+          const sim::Simulation check(s, sim::DefaultPaths(), sim::SimOptions{});
           kind = "scenario";
         }
       }

@@ -381,8 +381,15 @@ std::string GroupTable(const std::vector<RunSpec>& runs, const std::vector<RunOu
   std::string out;
   char line[512];
   auto row = [&](const std::string& label, const VerdictCounts& c) {
-    std::snprintf(line, sizeof(line), "%-*s %5d %5d %5d %6d %8d %7.1f%%\n", static_cast<int>(width), label.c_str(),
-                  c.runs, c.pass, c.fail, c.error, c.skipped, 100.0 * c.Rate());
+    // A group none of whose runs ran (an interrupted batch) has no success rate, not 0 %.
+    char rate[16];
+    if (c.runs > 0 && c.skipped == c.runs) {
+      std::snprintf(rate, sizeof(rate), "%8s", "not run");
+    } else {
+      std::snprintf(rate, sizeof(rate), "%7.1f%%", 100.0 * c.Rate());
+    }
+    std::snprintf(line, sizeof(line), "%-*s %5d %5d %5d %6d %8d %s\n", static_cast<int>(width), label.c_str(), c.runs,
+                  c.pass, c.fail, c.error, c.skipped, rate);
     out += line;
   };
   std::snprintf(line, sizeof(line), "%-*s %5s %5s %5s %6s %8s %8s\n", static_cast<int>(width), "group", "runs", "pass",

@@ -1,4 +1,4 @@
-add_library(dlmsim_core STATIC error.cc schema.cc output.cc build_info.cc utf8.cc progress_line.cc)
+add_library(dlmsim_core STATIC error.cc schema.cc output.cc build_info.cc utf8.cc progress_line.cc nearest_name.cc)
 # The build's paths, version and flags, on the one file that reports them (core/build_info.h).
 string(TOUPPER "${CMAKE_BUILD_TYPE}" DLMSIM_BUILD_TYPE_UPPER)
 set_source_files_properties(build_info.cc PROPERTIES COMPILE_DEFINITIONS

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <set>
@@ -10,6 +12,7 @@
 #include <yaml-cpp/eventhandler.h>
 
 #include "core/error.h"
+#include "core/nearest_name.h"
 #include "core/utf8.h"
 
 namespace dlmsim {
@@ -33,6 +36,23 @@ std::string RangeText(double min, double max) {
   std::ostringstream s;
   s << "[" << min << ", " << max << "]";
   return s.str();
+}
+
+// The shortest decimal text that reads back as exactly `v`; null for NaN (unset).
+YAML::Node ExactNumber(double v) {
+  if (std::isnan(v)) return YAML::Node();
+  char buf[40];
+  for (int digits = 15; digits <= 17; ++digits) {
+    std::snprintf(buf, sizeof(buf), "%.*g", digits, v);
+    if (std::strtod(buf, nullptr) == v) break;
+  }
+  return YAML::Node(std::string(buf));
+}
+
+YAML::Node FlowList(const YAML::Node& items) {
+  YAML::Node list = items;
+  list.SetStyle(YAML::EmitterStyle::Flow);
+  return list;
 }
 
 bool ParseDouble(const YAML::Node& n, double* out) {
@@ -178,6 +198,7 @@ void Schema::Number(const std::string& key, double* target, double min, double m
                        if (v < min || v > max) Fail(where, key, expect, n);
                        *target = v;
                      }});
+  fields_.back().read = [target] { return ExactNumber(*target); };
 }
 
 void Schema::Integer(const std::string& key, std::int64_t* target, std::int64_t min, std::int64_t max) {
@@ -193,6 +214,7 @@ void Schema::Integer(const std::string& key, std::int64_t* target, std::int64_t 
                        if (v < min || v > max) Fail(where, key, expect, n);
                        *target = v;
                      }});
+  fields_.back().read = [target] { return YAML::Node(std::to_string(*target)); };
 }
 
 void Schema::Unsigned(const std::string& key, std::uint64_t* target) {
@@ -205,6 +227,7 @@ void Schema::Unsigned(const std::string& key, std::uint64_t* target) {
                          Fail(where, key, expect, n);
                        }
                      }});
+  fields_.back().read = [target] { return YAML::Node(std::to_string(*target)); };
 }
 
 void Schema::Bool(const std::string& key, bool* target) {
@@ -217,6 +240,7 @@ void Schema::Bool(const std::string& key, bool* target) {
                          Fail(where, key, expect, n);
                        }
                      }});
+  fields_.back().read = [target] { return YAML::Node(std::string(*target ? "true" : "false")); };
 }
 
 void Schema::String(const std::string& key, std::string* target) {
@@ -225,6 +249,7 @@ void Schema::String(const std::string& key, std::string* target) {
                        if (!n.IsScalar()) Fail(where, key, expect, n);
                        *target = n.Scalar();
                      }});
+  fields_.back().read = [target] { return YAML::Node(*target); };
 }
 
 void Schema::Enum(const std::string& key, std::string* target, const std::vector<std::string>& options) {
@@ -240,6 +265,9 @@ void Schema::Enum(const std::string& key, std::string* target, const std::vector
                        }
                        Fail(where, key, expect, n);
                      }});
+  // An empty value is none of the options: unset (e.g. expect.verdict of a scenario that
+  // expects nothing), so it is not written.
+  fields_.back().read = [target] { return target->empty() ? YAML::Node() : YAML::Node(*target); };
 }
 
 void Schema::Vec3(const std::string& key, std::array<double, 3>* target, double min, double max) {
@@ -255,6 +283,11 @@ void Schema::Vec3(const std::string& key, std::array<double, 3>* target, double 
                        }
                        *target = v;
                      }});
+  fields_.back().read = [target] {
+    YAML::Node v(YAML::NodeType::Sequence);
+    for (double x : *target) v.push_back(ExactNumber(x));
+    return FlowList(v);
+  };
 }
 
 void Schema::StringList(const std::string& key, std::vector<std::string>* target) {
@@ -268,6 +301,11 @@ void Schema::StringList(const std::string& key, std::vector<std::string>* target
                        }
                        *target = std::move(v);
                      }});
+  fields_.back().read = [target] {
+    YAML::Node v(YAML::NodeType::Sequence);
+    for (const auto& e : *target) v.push_back(YAML::Node(e));
+    return FlowList(v);
+  };
 }
 
 const SchemaField* Schema::Find(const std::string& key) const {
@@ -314,13 +352,14 @@ void Schema::Walk(const YAML::Node& node, const std::string& prefix, const std::
       const std::string note = note_(key);
       if (!note.empty()) throw InputError(Where(file, k) + ": " + Printable(key) + ": " + note);
     }
-    // Name the keys that would have been valid here.
-    throw InputError(Where(file, k) + ": unknown key " + Quoted(key) + " (expected one of: " +
-                     KeysUnder(prefix, prefix.empty() ? skip : std::vector<std::string>{}) + ")");
+    // Name the keys that would have been valid here, and the one a typo most likely meant.
+    const std::vector<std::string> valid = NamesUnder(prefix, prefix.empty() ? skip : std::vector<std::string>{});
+    throw InputError(Where(file, k) + ": unknown key " + Quoted(key) + " (expected one of: " + Joined(valid) + ")" +
+                     DidYouMean(name, valid));
   }
 }
 
-std::string Schema::KeysUnder(const std::string& prefix, const std::vector<std::string>& extra) const {
+std::vector<std::string> Schema::NamesUnder(const std::string& prefix, const std::vector<std::string>& extra) const {
   std::set<std::string> names(extra.begin(), extra.end());
   const std::string p = prefix.empty() ? "" : prefix + ".";
   for (const auto& f : fields_) {
@@ -328,9 +367,17 @@ std::string Schema::KeysUnder(const std::string& prefix, const std::vector<std::
     const std::string rest = f.key.substr(p.size());
     names.insert(rest.substr(0, rest.find('.')));
   }
+  return {names.begin(), names.end()};
+}
+
+std::string Schema::Joined(const std::vector<std::string>& names) {
   std::string valid;
   for (const auto& n : names) valid += (valid.empty() ? "" : ", ") + n;
   return valid;
+}
+
+std::string Schema::KeysUnder(const std::string& prefix, const std::vector<std::string>& extra) const {
+  return Joined(NamesUnder(prefix, extra));
 }
 
 void Schema::ApplyDocument(const YAML::Node& root, const std::string& file,
@@ -361,9 +408,13 @@ void Schema::ApplyOverride(const std::string& assignment) const {
       section = dot == std::string::npos ? std::string() : section.substr(0, dot);
       if (section.empty() || IsSection(section)) break;
     }
+    // The name right under that section is the one that is wrong.
+    std::string wrong = section.empty() ? key : key.substr(section.size() + 1);
+    wrong = wrong.substr(0, wrong.find('.'));
+    const std::vector<std::string> valid = NamesUnder(section);
     throw InputError("--set " + Printable(key) + ": unknown key (expected " +
-                     (section.empty() ? std::string("one of: ") : "under " + section + ": ") + KeysUnder(section) +
-                     ")");
+                     (section.empty() ? std::string("one of: ") : "under " + section + ": ") + Joined(valid) + ")" +
+                     DidYouMean(wrong, valid));
   }
   YAML::Node node;
   try {
@@ -373,6 +424,23 @@ void Schema::ApplyOverride(const std::string& assignment) const {
   }
   f->apply(node, "--set");
   NoteSource(key, "--set");
+}
+
+YAML::Node Schema::Resolved() const {
+  YAML::Node root(YAML::NodeType::Map);
+  for (const auto& f : fields_) {
+    if (!f.read) continue;
+    const YAML::Node value = f.read();
+    if (value.IsNull()) continue;
+    YAML::Node at = root;
+    std::size_t start = 0;
+    for (std::size_t dot = f.key.find('.'); dot != std::string::npos; dot = f.key.find('.', start)) {
+      at.reset(at[f.key.substr(start, dot - start)]);  // reset rebinds; = would assign
+      start = dot + 1;
+    }
+    at[f.key.substr(start)] = value;
+  }
+  return root;
 }
 
 void Schema::NoteSource(const std::string& key, const std::string& where) const {

@@ -19,6 +19,9 @@ struct SchemaField {
   std::string expect;  // human description of what is expected
   // Converts and stores the value; throws InputError(where + ": " + key + ": ...").
   std::function<void(const YAML::Node&, const std::string& where)> apply;
+  // The stored value as YAML that `apply` reads back to the same value (doubles to the last
+  // bit); a null node for a value left unset (NaN: another file decides). Empty: not written.
+  std::function<YAML::Node()> read = nullptr;
 };
 
 class Schema {
@@ -38,6 +41,9 @@ class Schema {
   void ApplyDocument(const YAML::Node& root, const std::string& file, const std::vector<std::string>& skip = {}) const;
   // Applies one "key=value" override; the value is parsed as YAML.
   void ApplyOverride(const std::string& assignment) const;
+  // Every key's current value, nested as a document would hold it, in declaration order;
+  // unset values are left out. ApplyDocument of it restores the same values.
+  YAML::Node Resolved() const;
 
   const SchemaField* Find(const std::string& key) const;
   bool IsSection(const std::string& prefix) const;  // some key starts with "prefix."
@@ -49,10 +55,13 @@ class Schema {
   void SetUnknownKeyNote(std::function<std::string(const std::string& key)> note) { note_ = std::move(note); }
   // The names valid right under `prefix` ("" for the top level), sorted, comma-separated.
   std::string KeysUnder(const std::string& prefix, const std::vector<std::string>& extra = {}) const;
+  // The same names as a sorted list.
+  std::vector<std::string> NamesUnder(const std::string& prefix, const std::vector<std::string>& extra = {}) const;
 
  private:
   void Walk(const YAML::Node& node, const std::string& prefix, const std::string& file,
             const std::vector<std::string>& skip) const;
+  static std::string Joined(const std::vector<std::string>& names);
   std::vector<SchemaField> fields_;
   std::function<std::string(const std::string&)> note_;
   mutable std::vector<std::pair<std::string, std::string>> sources_;

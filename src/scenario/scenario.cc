@@ -126,13 +126,22 @@ Scenario LoadScenario(const std::string& path, const std::vector<std::string>& o
     throw InputError(at + ": world.scene: task " + s.task + " needs scene '" + std::string(needs) + "', got " +
                      Quoted(s.world.scene));
   }
-  // A pilot file is found next to the scenario, then from the repository root above it.
+  // A relative pilot path in a scenario file is found next to the scenario, then in the
+  // folder above it (the repository root for scenarios/*.yaml): never from the current
+  // directory, so a scenario runs the same from anywhere. A path given on the command line
+  // (--set pilot=..., a batch's override) is tried from the current directory first.
   if (s.pilot != "neutral") {
     namespace fs = std::filesystem;
-    std::vector<fs::path> candidates = {fs::path(s.pilot)};
-    if (!path.empty() && fs::path(s.pilot).is_relative()) {
-      const fs::path dir = fs::path(path).parent_path();
-      candidates.insert(candidates.begin(), {dir / s.pilot, dir.parent_path() / s.pilot});
+    const fs::path pilot_path(s.pilot);
+    const bool from_command_line = schema.SourceOf("pilot").rfind("--set", 0) == 0;
+    std::vector<fs::path> candidates;
+    if (pilot_path.is_absolute() || path.empty()) {
+      candidates.push_back(pilot_path);
+    } else {
+      if (from_command_line) candidates.push_back(fs::absolute(pilot_path));
+      const fs::path dir = fs::absolute(fs::path(path)).parent_path();
+      candidates.push_back(dir / pilot_path);
+      candidates.push_back(dir.parent_path() / pilot_path);
     }
     bool found = false;
     for (const auto& c : candidates) {
@@ -144,8 +153,10 @@ Scenario LoadScenario(const std::string& path, const std::vector<std::string>& o
       }
     }
     if (!found) {
-      throw InputError(where_of("pilot") + ": pilot: no pilot file " + Quoted(s.pilot) +
-                       " (expected 'neutral' or a pilot YAML file)");
+      std::string tried;
+      for (const auto& c : candidates) tried += (tried.empty() ? "" : ", ") + c.lexically_normal().string();
+      throw InputError(where_of("pilot") + ": pilot: no pilot file " + Quoted(s.pilot) + " (tried " + tried +
+                       "; expected 'neutral' or a pilot YAML file)");
     }
   }
   // The name becomes a directory under results/: keep it a plain file name.
@@ -156,6 +167,21 @@ Scenario LoadScenario(const std::string& path, const std::vector<std::string>& o
     throw InputError(where_of("name") + ": name: expected letters, digits, '_', '-' or '.', got " + Quoted(s.name));
   }
   return s;
+}
+
+std::string ResolvedScenarioYaml(const Scenario& s, const std::string& pilot_ref) {
+  Scenario copy = s;
+  const Schema schema = ScenarioSchema(&copy);
+  YAML::Node root = schema.Resolved();
+  root["name"] = ScenarioName(s);
+  root["pilot"] = pilot_ref;
+  YAML::Emitter out;
+  out << root;
+  std::string text =
+      "# The settings this run used: " + (s.file.empty() ? std::string("the built-in default") : s.file) +
+      " with its --set overrides applied, every key at its effective value.\n" +
+      "# dlmsim run THIS_FILE repeats the run (the pilot file is the copy beside it).\n";
+  return text + out.c_str() + "\n";
 }
 
 std::string ScenarioName(const Scenario& s) {

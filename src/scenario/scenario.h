@@ -95,6 +95,13 @@ Scenario LoadScenario(const std::string& path, const std::vector<std::string>& o
 // A name for outputs: the file's stem, or the scenario's `name` key if given.
 std::string ScenarioName(const Scenario& s);
 
+// The scenario as a document of every key's effective value, the --set overrides applied and
+// `name` set to ScenarioName(s); values left to the pilot file (NaN) stay unset. `pilot` is
+// written as `pilot_ref` (the run directory's copy of the file). LoadScenario of it, with the
+// pilot file at `pilot_ref`, gives the same settings: `dlmsim run RUN_DIR/scenario.resolved.yaml`
+// repeats the run bit for bit.
+std::string ResolvedScenarioYaml(const Scenario& s, const std::string& pilot_ref);
+
 }  // namespace dlmsim::scenario
 
 #endif  // DLMSIM_SCENARIO_SCENARIO_H_

@@ -271,6 +271,18 @@ TEST_F(CliTest, UnknownOverrideKeyExits2NamingIt) {
   EXPECT_FALSE(std::filesystem::exists(out_dir));
 }
 
+TEST_F(CliTest, AMissingPilotFileNamesTheOptionAndNeutralNeedsNoFile) {
+  const std::string out_dir = dir_ + "/out";
+  const Outcome r = Run({"run", kShipped, "--pilot", dir_ + "/nope.yaml", "--out", out_dir});
+  EXPECT_EQ(r.code, kExitInput);
+  EXPECT_EQ(CountLines(r.err), 1) << r.err;
+  EXPECT_THAT(r.err, StartsWith("dlmsim: --pilot: no pilot file '" + dir_ + "/nope.yaml'"));
+  EXPECT_FALSE(std::filesystem::exists(out_dir));
+  const Outcome neutral = Run({"run", kShipped, "--pilot", "neutral", "--set", "duration_s=0.05", "--set",
+                               "disturbance.push.t_s=-1", "--out", out_dir});
+  EXPECT_TRUE(neutral.code == 0 || neutral.code == 1) << neutral.err;  // a verdict, not an input error
+}
+
 TEST_F(CliTest, BadOverrideValueExits2NamingTheKey) {
   const Outcome r = Run({"run", kShipped, "--set", "link.loss=1.5", "--out", dir_ + "/out"});
   EXPECT_EQ(r.code, kExitInput);
@@ -342,6 +354,79 @@ TEST_F(CliTest, ValidateExpandsBatchFiles) {
 }
 
 TEST_F(CliTest, ValidateWithoutFilesExits2) { EXPECT_EQ(Run({"validate"}).code, kExitInput); }
+
+// A run directory is self-contained: scenario.resolved.yaml (named in summary.json) and its
+// copy of the pilot file repeat the run bit for bit, from any directory, after the original
+// scenario and pilot files are gone.
+TEST_F(CliTest, TheResolvedScenarioRepeatsTheRunBitForBitFromAnyDirectory) {
+  std::filesystem::create_directories(dir_ + "/src/pilots");
+  std::filesystem::copy_file(kSourceDir + "/pilots/lean_forward_P.yaml", dir_ + "/src/pilots/lean_forward_P.yaml",
+                             std::filesystem::copy_options::overwrite_existing);
+  const std::string scenario = dir_ + "/src/scenarios/velocity_tracking.yaml";
+  std::filesystem::create_directories(dir_ + "/src/scenarios");
+  std::filesystem::copy_file(kSourceDir + "/scenarios/velocity_tracking.yaml", scenario,
+                             std::filesystem::copy_options::overwrite_existing);
+  const std::string first = dir_ + "/first";
+  const Outcome a = Run({"run", scenario, "--set", "duration_s=3", "--set", "link.delay_ms=20", "--set",
+                         "operator.motor_noise_rad=0.002", "--quiet", "--out", first});
+  ASSERT_TRUE(a.code == 0 || a.code == 1) << a.err;
+  const nlohmann::json summary = nlohmann::json::parse(ReadAll(first + "/summary.json"));
+  EXPECT_EQ(summary["scenario_resolved"], "scenario.resolved.yaml");
+  const std::string resolved = ReadAll(first + "/scenario.resolved.yaml");
+  EXPECT_THAT(resolved, HasSubstr("pilot: pilot.yaml\n"));
+  EXPECT_THAT(resolved, HasSubstr("delay_ms: 20\n"));
+  EXPECT_EQ(ReadAll(first + "/pilot.yaml"), ReadAll(kSourceDir + "/pilots/lean_forward_P.yaml"));
+  std::filesystem::remove_all(dir_ + "/src");
+  const std::string second = dir_ + "/second";
+  const Outcome b = Run({"run", first + "/scenario.resolved.yaml", "--quiet", "--out", second}, "/");
+  ASSERT_EQ(b.code, a.code) << b.err;
+  EXPECT_EQ(ReadAll(second + "/log.csv"), ReadAll(first + "/log.csv"));
+  EXPECT_EQ(ReadAll(second + "/states.bin"), ReadAll(first + "/states.bin"));
+  // The same settings again (the comment on top names the file each came from).
+  const std::string again = ReadAll(second + "/scenario.resolved.yaml");
+  EXPECT_EQ(again.substr(again.find("\nname:")), resolved.substr(resolved.find("\nname:")));
+}
+
+// A scenario's relative pilot path resolves next to the scenario, then in the folder above it,
+// never from the current directory: a shipped scenario validates from /, and a copy of it in
+// another folder is refused from the repository root as from anywhere, naming where it looked.
+TEST_F(CliTest, APilotPathResolvesFromTheScenarioNotTheCurrentDirectory) {
+  const std::string shipped = kSourceDir + "/scenarios/box_slot_d1_5kg.yaml";
+  const Outcome from_root = Run({"validate", shipped}, "/");
+  EXPECT_EQ(from_root.code, 0) << from_root.err;
+  std::filesystem::create_directories(dir_ + "/elsewhere");
+  const std::string copy = dir_ + "/elsewhere/copy.yaml";
+  std::filesystem::copy_file(shipped, copy, std::filesystem::copy_options::overwrite_existing);
+  for (const std::string& cwd : {kSourceDir, std::string("/")}) {
+    const Outcome r = Run({"validate", copy}, cwd);
+    EXPECT_EQ(r.code, kExitInput) << cwd << ": " << r.out;
+    EXPECT_EQ(CountLines(r.err), 1) << r.err;
+    EXPECT_THAT(r.err, HasSubstr("pilot: no pilot file 'pilots/box_slot.yaml' (tried " + dir_ +
+                                 "/elsewhere/pilots/box_slot.yaml, " + dir_ + "/pilots/box_slot.yaml;"));
+  }
+  // On the command line a relative path is the current directory's.
+  const Outcome set = Run({"run", copy, "--set", "pilot=pilots/box_slot.yaml", "--set", "duration_s=0.05", "--quiet",
+                           "--out", dir_ + "/set_pilot"},
+                          kSourceDir);
+  EXPECT_TRUE(set.code == 0 || set.code == 1) << set.err;
+}
+
+// validate makes run's checks before it simulates: a scenario whose pilot file is bad is
+// refused by both, naming the pilot file's line; run leaves no output directory behind.
+TEST_F(CliTest, AScenarioWithABadPilotFileIsRefusedByValidateAsByRun) {
+  const std::string pilot = WriteFile("bad_pilot.yaml", "phases:\n  - name: a\n    bogus: 1\n");
+  const std::string scenario = WriteFile("with_bad_pilot.yaml", "name: x\nduration_s: 1\npilot: bad_pilot.yaml\n");
+  const Outcome v = Run({"validate", scenario});
+  EXPECT_EQ(v.code, kExitInput) << v.out;
+  EXPECT_EQ(CountLines(v.err), 1) << v.err;
+  EXPECT_THAT(v.err, HasSubstr(pilot + ":3: unknown key 'bogus'"));
+  ExpectRunRejects(scenario, {pilot + ":3: unknown key 'bogus'"});
+  const std::string batch = WriteFile("bad_pilot_batch.yaml", "scenarios: [" + scenario + "]\nseeds: [1, 2]\n");
+  const Outcome b = Run({"validate", batch});
+  EXPECT_EQ(b.code, kExitInput) << b.out;
+  EXPECT_EQ(CountLines(b.err), 1) << b.err;
+  EXPECT_THAT(b.err, HasSubstr(pilot + ":3: unknown key 'bogus'"));
+}
 
 // --- gains -------------------------------------------------------------------------------
 
@@ -431,7 +516,9 @@ TEST_F(CliTest, ShortRunWritesSummaryAndLog) {
   std::vector<std::string> names;
   for (const auto& e : std::filesystem::directory_iterator(out_dir)) names.push_back(e.path().filename().string());
   std::sort(names.begin(), names.end());
-  EXPECT_EQ(names, (std::vector<std::string>{"log.csv", "model.xml", "states.bin", "summary.json"}));
+  // (station_keeping's pilot is neutral: no pilot file to copy beside scenario.resolved.yaml.)
+  EXPECT_EQ(names,
+            (std::vector<std::string>{"log.csv", "model.xml", "scenario.resolved.yaml", "states.bin", "summary.json"}));
 
   Json j;
   ASSERT_NO_THROW(j = Json::parse(ReadAll(out_dir + "/summary.json")));

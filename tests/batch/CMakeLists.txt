@@ -13,3 +13,4 @@ set_tests_properties(batch_slurm PROPERTIES LABELS slurm TIMEOUT 300 SKIP_RETURN
 # The regression baseline's comparison logic (src/batch/baseline.h); the catalogue run against
 # results/baseline.json is baseline_catalogue in tests/CMakeLists.txt.
 dlmsim_test(baseline_test SOURCES baseline_test.cc LIBS dlmsim_batch GTest::gmock LABELS unit batch TIMEOUT 60)
+dlmsim_test(batch_results_test SOURCES results_test.cc LIBS dlmsim_batch GTest::gmock LABELS unit batch TIMEOUT 60)

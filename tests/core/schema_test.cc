@@ -28,6 +28,7 @@ namespace dlmsim {
 namespace {
 
 using ::testing::AllOf;
+using ::testing::EndsWith;
 using ::testing::HasSubstr;
 using ::testing::Not;
 using ::testing::StartsWith;
@@ -339,6 +340,7 @@ TEST_F(SchemaTest, UnknownTopLevelKeyListsValidKeys) {
   const std::string m = ApplyError("number: 1\nnumbr: 2\n");
   EXPECT_THAT(m, StartsWith(std::string(kSource) + ":2: unknown key 'numbr'"));
   EXPECT_THAT(m, HasSubstr("expected one of: count, flag, integer, mode, number, outer, special, tags, text, vec"));
+  EXPECT_THAT(m, EndsWith("; did you mean 'number'?"));
 }
 
 TEST_F(SchemaTest, UnknownNestedKeyListsTheSectionsKeys) {
@@ -347,7 +349,9 @@ TEST_F(SchemaTest, UnknownNestedKeyListsTheSectionsKeys) {
   EXPECT_THAT(m, HasSubstr("expected one of: value)"));
   const std::string m2 = ApplyError("outer:\n  gian: 1\n");
   EXPECT_THAT(m2, StartsWith(std::string(kSource) + ":2: unknown key 'outer.gian'"));
-  EXPECT_THAT(m2, HasSubstr("expected one of: gain, inner)"));
+  EXPECT_THAT(m2, HasSubstr("expected one of: gain, inner); did you mean 'gain'?"));
+  // A word that is no typo of a valid key gets the list alone.
+  EXPECT_THAT(ApplyError("outer:\n  velocity: 1\n"), Not(HasSubstr("did you mean")));
 }
 
 TEST_F(SchemaTest, DuplicateKeyIsRejected) {

@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -24,6 +25,7 @@
 namespace dlmsim::scenario {
 namespace {
 
+using ::testing::EndsWith;
 using ::testing::HasSubstr;
 using ::testing::StartsWith;
 
@@ -229,6 +231,7 @@ TEST_F(ScenarioTest, ATaskInTheWrongSceneIsRefusedWhereTheSceneWasChosen) {
 TEST_F(ScenarioTest, UnknownOverrideListsTheKeysBesideIt) {
   const std::string m = InputErrorOf([] { LoadScenario(kShipped, {"world.box.mas_kg=1"}); });
   EXPECT_THAT(m, StartsWith("--set world.box.mas_kg: unknown key (expected under world.box: friction, mass_kg, pose)"));
+  EXPECT_THAT(m, EndsWith("; did you mean 'mass_kg'?"));
   EXPECT_THAT(InputErrorOf([] { LoadScenario(kShipped, {"sed=1"}); }), HasSubstr("one of: "));
 }
 
@@ -388,6 +391,57 @@ TEST_F(ScenarioTest, ASecondYamlDocumentIsRejected) {
 TEST_F(ScenarioTest, DottedKeysAreRejected) {
   const std::string m = LoadError("world.box.mass_kg: 5\n");
   EXPECT_THAT(m, HasSubstr(":1:"));
+}
+
+}  // namespace
+}  // namespace dlmsim::scenario
+
+namespace dlmsim::scenario {
+namespace {
+
+// The document without its comment lines (the first names the file it came from).
+std::string Body(const std::string& yaml) {
+  std::string out, line;
+  std::istringstream in(yaml);
+  while (std::getline(in, line)) {
+    if (line.rfind("#", 0) != 0) out += line + "\n";
+  }
+  return out;
+}
+
+// Every shipped scenario, written out resolved and loaded again, resolves to the same document:
+// every key round-trips (doubles to the last bit) and no default is outside its key's range.
+TEST(ResolvedScenarioTest, EveryShippedScenarioRoundTripsThroughItsResolvedDocument) {
+  dlmsim::testing::ScratchDir scratch("resolved_scenario");
+  int n = 0;
+  for (const auto& e : std::filesystem::directory_iterator(std::string(DLMSIM_SOURCE_DIR) + "/scenarios")) {
+    if (e.path().extension() != ".yaml") continue;
+    const Scenario s = LoadScenario(e.path().string(), {});
+    const std::string text = ResolvedScenarioYaml(s, s.pilot);
+    const std::string path = scratch.Write(e.path().filename().string(), text);
+    const Scenario again = LoadScenario(path, {});
+    EXPECT_EQ(Body(ResolvedScenarioYaml(again, again.pilot)), Body(text)) << e.path();
+    EXPECT_EQ(ScenarioName(again), ScenarioName(s));
+    EXPECT_EQ(again.duration_s, s.duration_s);
+    EXPECT_EQ(again.pilot, s.pilot);
+    ++n;
+  }
+  EXPECT_GE(n, 19);
+}
+
+// The overrides are applied, a double keeps its last bit, and the operator settings the pilot
+// file decides (NaN in the scenario) are not written.
+TEST(ResolvedScenarioTest, OverridesAreAppliedAndPilotSettingsStayUnset) {
+  const Scenario s = LoadScenario(kShipped, {"link.delay_ms=40", "world.box.mass_kg=0.1", "operator.sway_rad=0.01"});
+  const std::string text = ResolvedScenarioYaml(s, "pilot.yaml");
+  EXPECT_THAT(text, HasSubstr("delay_ms: 40\n"));
+  EXPECT_THAT(text, HasSubstr("mass_kg: 0.1\n"));
+  EXPECT_THAT(text, HasSubstr("sway_rad: 0.01\n"));
+  EXPECT_THAT(text, ::testing::Not(HasSubstr("motor_noise_rad")));
+  EXPECT_THAT(text, HasSubstr("pilot: pilot.yaml\n"));
+  EXPECT_THAT(text, HasSubstr("name: station_keeping\n"));
+  const Scenario third = LoadScenario(kShipped, {"world.box.mass_kg=0.30000000000000004"});
+  EXPECT_THAT(ResolvedScenarioYaml(third, "neutral"), HasSubstr("mass_kg: 0.30000000000000004\n"));
 }
 
 }  // namespace
