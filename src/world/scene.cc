@@ -22,6 +22,7 @@ void YawQuat(double yaw_rad, mjtNum* q) {
 void SceneSettings::Declare(Schema* k) {
   k->Enum("world.scene", &scene, {kSceneNames.begin(), kSceneNames.end()});
   k->Vec3("world.robot.pose", &robot_pose, -1e3, 1e3);
+  k->Number("world.robot.hand_friction", &robot_hand_friction, 0.0, 2.0);
   k->Number("world.box.mass_kg", &box.mass_kg, 0.1, 100.0);
   k->Number("world.box.friction", &box.friction, 0.0, 2.0);
   k->Vec3("world.box.pose", &box.pose, -1e3, 1e3);
@@ -82,6 +83,14 @@ SceneIndex SetUpScene(const SceneSettings& s, plant::Plant* plant, SceneEditor* 
     m->body_mass[w.box_body] = s.box.mass_kg;
     for (int i = 0; i < 3; ++i) m->body_inertia[3 * w.box_body + i] *= ratio;
     m->geom_friction[3 * w.box_geom] = s.box.friction;
+  }
+  if (!std::isnan(s.robot_hand_friction)) {
+    // Every geom of the hand bodies (their priority makes a hand contact take this value).
+    for (int g = 0; g < m->ngeom; ++g) {
+      for (const int hand : ri.hand_body) {
+        if (m->geom_bodyid[g] == hand) m->geom_friction[3 * g] = s.robot_hand_friction;
+      }
+    }
   }
   auto place_static = [&](int body, const std::array<double, 3>& pose) {
     if (body < 0) return;

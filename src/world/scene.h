@@ -8,6 +8,7 @@
 #define DLMSIM_WORLD_SCENE_H_
 
 #include <array>
+#include <limits>
 #include <string>
 
 #include <mujoco/mujoco.h>
@@ -27,6 +28,10 @@ struct BoxSettings {
 struct SceneSettings {
   std::string scene = "box";                        // models/scene_<scene>.xml
   std::array<double, 3> robot_pose{0.0, 0.0, 0.0};  // x, y, yaw_deg
+  // The hands' friction on what they touch (world.robot.hand_friction), to measure another
+  // hand surface without regenerating the robot model; unset (NaN): the model's own
+  // (src/plant/urdf_to_mjcf.h, docs/contact_physics.md).
+  double robot_hand_friction = std::numeric_limits<double>::quiet_NaN();
   BoxSettings box;
   std::array<double, 3> slot_pose{2.5, 0.7, 25.0};
   std::array<double, 3> obstacle_pose{0.0, -20.0, 0.0};
