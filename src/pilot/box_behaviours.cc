@@ -501,8 +501,11 @@ void PushStroke::Act(const Observation& o, double, Intent* in) {
   const bool misaligned = align_check_m_ > 0.0 && start_along_m_ < -align_check_m_ && sv.along_m > -align_check_m_ &&
                           sv.along_m < -align_mouth_m_ &&
                           (std::abs(sv.yaw_err_rad) > align_yaw_rad_ || std::abs(sv.lateral_m) > align_lateral_m_);
-  // ... or at the seat, where the last push is short: the box against the backrest.
-  const bool at_seat = std::abs(sv.along_m) < kAtSeatM;
+  // ... or at the seat, where the last push is short: the box against the backrest — once
+  // it has moved in this stroke. A box that sits askew at the seat has not stopped dead:
+  // halted at once, every push there ended 0.15 s in and the pilot backed off, lined up and
+  // pushed again, unchanged, for the rest of the run (docs/slotting_notes.md, session 7).
+  const bool at_seat = std::abs(sv.along_m) < kAtSeatM && last_sliding_s_ > start_s_;
   const bool halted = halt_s_ > 0.0 && near_bay && (slid_ || at_seat) && still_s >= halt_s_;
   jammed_ = jammed_ || halted;
   const bool stuck = stuck_s_ > 0.0 && lean_.stalled_s(o.time_s) > stuck_s_;

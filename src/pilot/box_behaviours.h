@@ -210,9 +210,9 @@ class PushStroke final : public Behaviour {
   // will not give the robot leans on it further and further, and falls when it gives.
   double stall_pitch_rad_ = 0.0, stall_s_ = 1.0;
   // With halt_s set, also jammed (and over) once a box that has come 10 cm in this stroke
-  // stops dead for halt_s: it has hit something (the backrest, a wall's
-  // end) and the robot, leaning on it, must stop pushing at once (paper §V-A: "once the box
-  // stops moving, the pilot ceases pushing").
+  // (at the seat: that has moved at all) stops dead for halt_s: it has hit something (the
+  // backrest, a wall's end) and the robot, leaning on it, must stop pushing at once (paper
+  // §V-A: "once the box stops moving, the pilot ceases pushing").
   double halt_s_ = 0.0, halt_within_m_ = 0.8;  // ... with its centre within halt_within_m of the seat
   bool slid_ = false;
   // With turn_slow_rad set, the speed wanted is divided by 1 + (turn the path wants, rad) /
