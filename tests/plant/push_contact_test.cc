@@ -10,6 +10,7 @@
 #include <array>
 #include <cmath>
 #include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -104,24 +105,18 @@ void RobotForceOnBox(const mjModel* m, const mjData* d, int box_body, int robot_
   }
 }
 
-// hand_friction < 0: the model's own (models/satyrr.urdf through src/plant/urdf_to_mjcf.h).
+// hand_friction < 0: the model's own (models/satyrr.urdf through src/plant/urdf_to_mjcf.h);
+// otherwise set with the scenario key world.robot.hand_friction.
 Breakaway PushUntilItGives(double lift_m, double hand_friction = -1.0) {
+  std::vector<std::string> overrides = {"world.box.friction=" + std::to_string(kBoxFriction), "duration_s=40"};
+  if (hand_friction > 0.0) overrides.push_back("world.robot.hand_friction=" + std::to_string(hand_friction));
   const scenario::Scenario s =
-      scenario::LoadScenario(testing::SourceDir() + "/scenarios/box_slot_d1_10.5kg.yaml",
-                             {"world.box.friction=" + std::to_string(kBoxFriction), "duration_s=40"});
+      scenario::LoadScenario(testing::SourceDir() + "/scenarios/box_slot_d1_10.5kg.yaml", overrides);
   LeanRampPilot pilot(lift_m);
   sim::SimOptions opt;
   opt.pilot = &pilot;
   sim::Simulation sim(s, sim::DefaultPaths(), opt);
   const plant::RobotIndex& robot = sim.plant().index();
-  if (hand_friction > 0.0) {
-    mjModel* mm = sim.mutable_plant().mutable_model();
-    for (int g = 0; g < mm->ngeom; ++g) {
-      for (int a = 0; a < kArms; ++a) {
-        if (mm->geom_bodyid[g] == robot.hand_body[a]) mm->geom_friction[3 * g] = hand_friction;
-      }
-    }
-  }
   const mjModel* m = sim.plant().model();
   const mjData* d = sim.plant().data();
   const int box_body = mj_name2id(m, mjOBJ_BODY, "box");
@@ -159,6 +154,31 @@ Breakaway PushUntilItGives(double lift_m, double hand_friction = -1.0) {
 std::string Describe(const char* what, const Breakaway& b) {
   return std::string(what) + ": push " + std::to_string(b.push_n) + " N, lift " + std::to_string(b.lift_n) +
          " N, lean " + std::to_string(b.pitch_rad) + " rad";
+}
+
+// The hands' friction of every geom on the hand bodies (they have one collision geom each).
+std::vector<double> HandFrictions(const std::vector<std::string>& overrides) {
+  const scenario::Scenario s =
+      scenario::LoadScenario(testing::SourceDir() + "/scenarios/box_slot_d1_10.5kg.yaml", overrides);
+  sim::Simulation sim(s, sim::DefaultPaths());
+  const mjModel* m = sim.plant().model();
+  std::vector<double> mu;
+  for (int g = 0; g < m->ngeom; ++g) {
+    for (const int hand : sim.plant().index().hand_body) {
+      if (m->geom_bodyid[g] == hand && m->geom_contype[g] != 0) mu.push_back(m->geom_friction[3 * g]);
+    }
+  }
+  return mu;
+}
+
+TEST(PushContactTest, TheHandFrictionKeySetsBothHandsAndUnsetKeepsTheModels) {
+  const std::vector<double> own = HandFrictions({});
+  const std::vector<double> rubber =
+      HandFrictions({"world.robot.hand_friction=" + std::to_string(kRubberHandFriction)});
+  ASSERT_EQ(own.size(), 2u);
+  ASSERT_EQ(rubber.size(), 2u);
+  for (const double mu : own) EXPECT_DOUBLE_EQ(mu, 0.3);  // src/plant/urdf_to_mjcf.h hand_friction
+  for (const double mu : rubber) EXPECT_DOUBLE_EQ(mu, kRubberHandFriction);
 }
 
 TEST(PushContactTest, TheArmLiftLowersThePushForceAndTheLeanToSlideTheBox) {
