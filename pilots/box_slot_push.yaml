@@ -1,11 +1,13 @@
 # EXPERIMENTAL, used by no scenario: the one-long-push pilot of issue 17 (work in progress).
-# Measured at the six box_slot scenarios, seed 3 (docs/slotting_notes.md, session 6), with the
-# rubber hands' friction 0.7 (the model still has 0.3): 4 of 6 seated noiseless (d1 at 5, 7.5,
-# 10.5 kg in 108.7, 68.2, 57.9 s; d2 10.5 kg in 164.6 s; d2 5 kg falls in a side nudge), 2 of
-# 6 with the seed sweeps' variability, no fall; at 0.3, 3 and 4 of 6, no fall.
+# Measured at the six box_slot scenarios, seed 3 (docs/slotting_notes.md, session 7), with the
+# rubber hands' friction 0.7 (the model still has 0.3): 5 of 6 seated noiseless (d1 at 5, 7.5,
+# 10.5 kg in 108.7, 68.2, 57.9 s; d2 at 7.5, 10.5 kg in 145.8, 164.6 s; d2 5 kg falls in a side
+# nudge, its wheel against the bay's side wall), 5 of 6 with the seed sweeps' variability
+# (d2 5 kg seated at 154.3 s, then the robot fell backing away).
 # pilots/box_slot.yaml stays the stroke pilot.
 # Try it with
-#   build/dlmsim batch scenarios/box_slot_d[12]_*.yaml --set pilot=pilots/box_slot_push.yaml --jobs 1 --out DIR
+#   build/dlmsim batch scenarios/box_slot_d[12]_*.yaml --set pilot=pilots/box_slot_push.yaml \
+#     --set world.robot.hand_friction=0.7 --jobs 1 --out DIR
 #
 # Box slotting (paper §V-A, Fig. 5) as the paper's pilot did it: line up in π_s(P), then one
 # long push in π_s(D) that steers the box onto the bay's axis, and a final push only when the
@@ -36,7 +38,10 @@
 #    face's centre turns the box left; reach_gain: the hand on the side to go to reaches
 #    further, RHx); the stance the line-up takes is off-centre for the turn ahead (the paper's
 #    pre-contact alignment);
-#  - when to stop: the box seen home (seated: → seated_ease), a box that stops dead near the
+#  - when to stop: the box seen home (seated: → seated_ease; against the backrest, square
+#    within 0.05 rad and within 4 cm of the axis — the bay's play each side: a box lying
+#    against a side wall cannot be pushed nearer the axis, and with 3 cm the pilot pushed
+#    such a box to a stall again and again), a box that stops dead near the
 #    bay (halt_s: it hit the backrest or a wall's end — "once the box stops moving, the pilot
 #    ceases pushing"; → stop), the robot pitching on a box that will not give (stall), or the
 #    box nearly at the bay but not lined up with it (align_*: stop short, line up again
@@ -70,7 +75,7 @@ phases:
              turn_tol_rad: 0.03, lookahead_m: 1.5, steer_lead: 1.0, tol_m: 0.02, align_tol_rad: 0.02,
              pre_slot_m: 0.5, min_ahead_m: 0.3, max_turn_rate_rad_s: 1.0}
     branches:
-      - {when: {box_seated_m: 0.012, box_seated_lateral_m: 0.03, box_seated_yaw_rad: 0.05, box_still_s: 0.5}, next: done}
+      - {when: {box_seated_m: 0.012, box_seated_lateral_m: 0.04, box_seated_yaw_rad: 0.05, box_still_s: 0.5}, next: done}
     until: {box_gap_below_m: 0.03, timeout_s: 25}
   - name: push
     behaviour: push_stroke
@@ -88,7 +93,7 @@ phases:
              stall_pitch_rad: 0.25, stall_s: 0.5, halt_s: 0.15, halt_within_m: 0.8,
              align_check_m: 1.0, align_mouth_m: 0.3, align_yaw_rad: 0.1, align_lateral_m: 0.08}
     branches:
-      - {when: {box_seated_m: 0.012, box_seated_lateral_m: 0.03, box_seated_yaw_rad: 0.05, box_still_s: 0.2}, next: seated_ease}
+      - {when: {box_seated_m: 0.012, box_seated_lateral_m: 0.04, box_seated_yaw_rad: 0.05, box_still_s: 0.2}, next: seated_ease}
       - {when: {behaviour_jammed: true, box_caught: right, caught_within_m: 0.015}, next: caught_right_ease}
       - {when: {behaviour_jammed: true, box_caught: left, caught_within_m: 0.015}, next: caught_left_ease}
       - {when: {behaviour_jammed: true, box_off_seat_m: 0.8}, next: probe_right}
@@ -113,7 +118,7 @@ phases:
     modes: {s: P}
     params: {hand_spread_m: -0.09, hand_down_m: 0.55}
     branches:
-      - {when: {box_seated_m: 0.012, box_seated_lateral_m: 0.03, box_seated_yaw_rad: 0.05, box_still_s: 0.5}, next: done}
+      - {when: {box_seated_m: 0.012, box_seated_lateral_m: 0.04, box_seated_yaw_rad: 0.05, box_still_s: 0.5}, next: done}
     until: {box_gap_above_m: 0.3, timeout_s: 10}
     next: approach
   - name: seated_ease
