@@ -321,6 +321,27 @@ TEST(BoxBehaviourTest, PushStrokeStallsWhenTheRobotPitchesOnAStillBox) {
   }
 }
 
+TEST(BoxBehaviourTest, PushStrokeHaltsAtTheSeatOnlyABoxThatMovedAndStopped) {
+  // The box at the seat with the hands on it. At rest from the start (askew, say), it has
+  // not stopped dead: a second of pushing does not halt the stroke. Slid for 0.3 s and then
+  // still, it has hit the backrest: the stroke ends jammed after halt_s (0.15 s).
+  for (const bool slid : {false, true}) {
+    auto b = Make("push_stroke", "{halt_s: 0.15, halt_within_m: 0.8, stuck_s: 0}");
+    Observation o = View(0.7, 0.0, 0.0, 0.48, 0.0);
+    o.slot = {0.7, 0.0, 0.0};
+    o.box_speed_m_s = slid ? 0.1 : 0.0;
+    ActFor(b.get(), &o, 0.3);
+    EXPECT_FALSE(b->Done()) << slid;
+    o.box_speed_m_s = 0.0;
+    Intent in;
+    for (int i = 0; i < 100; ++i) ActNext(b.get(), &o, &in);
+    EXPECT_FALSE(b->Done()) << slid;  // 0.1 s still: not yet
+    for (int i = 0; i < 900; ++i) ActNext(b.get(), &o, &in);
+    EXPECT_EQ(b->Done(), slid) << slid;
+    EXPECT_EQ(b->Jammed(), slid) << slid;
+  }
+}
+
 TEST(BoxBehaviourTest, PushStrokeEasesOffASurgeNoFurtherThanUpright) {
   // The box 0.4 m from the seat (speed wanted 0.06 + 0.14 · 0.4 / 0.8 = 0.13 m/s), the hands
   // on it and the robot going 0.5 m/s: with overspeed_ratio 2.5 the pilot takes its lean off
