@@ -48,7 +48,10 @@
 #    off-centre and make the final push).
 # Stopping: the lean is eased in π_s(D) in 0.3 s with the hands still on the box (a box that
 # stopped dead under the lean spins the wheels; easing in D, which does not track the wheels'
-# speed, lets them grip again) and the hands are drawn off it; the pilot stays in π_s(D) until
+# speed, lets them grip again) and the hands are drawn off it — at the seat in 1 s
+# (seated_ease): the box is against the backrest, and easing a 0.16 rad lean in 0.3 s there
+# made the wheels drive forward into it and spin (odometry 3.6 m/s, torque at its 7 N·m
+# limit), and the switch to π_s(P) after it spun the robot round and over; the pilot stays in π_s(D) until
 # it sees the robot upright (pitch_below_rad) and not bouncing (speed_below 0.6 m/s: D does
 # not brake an upright robot rolling back, P does — held for 0.1 m/s, most releases ran to
 # their 4 s with the robot rolling back at 0.2–0.7 m/s), the hands off the face
@@ -124,8 +127,8 @@ phases:
   - name: seated_ease
     behaviour: back_off
     modes: {s: D}
-    params: {ease_s: 0.3, retract_s: 0.5, retract: 0.9, speed_m_s: 0.0, hand_spread_m: -0.09, hand_down_m: 0.55}
-    until: {elapsed_s: 1.0, pitch_below_rad: 0.035, speed_below: 0.6, force_below_n: 15, box_gap_above_m: 0.03, timeout_s: 4}
+    params: {ease_s: 1.0, retract_s: 0.5, retract: 0.9, speed_m_s: 0.0, hand_spread_m: -0.09, hand_down_m: 0.55}
+    until: {elapsed_s: 1.5, pitch_below_rad: 0.035, speed_below: 0.6, force_below_n: 15, box_gap_above_m: 0.03, timeout_s: 4}
   - name: done
     behaviour: back_off
     modes: {s: P}
