@@ -6,6 +6,7 @@
 #include <stdlib.h>
 
 #include <array>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <functional>
@@ -81,6 +82,7 @@ TEST_F(ScenarioTest, ShippedStationKeepingLoadsWithItsValues) {
   EXPECT_EQ(s.pilot, "neutral");
   EXPECT_EQ(s.world.scene, "box");
   EXPECT_EQ(s.world.robot_pose, (std::array<double, 3>{0.0, 0.0, 0.0}));
+  EXPECT_TRUE(std::isnan(s.world.robot_hand_friction));  // unset: the model's own
   EXPECT_DOUBLE_EQ(s.world.box.mass_kg, 10.5);
   EXPECT_DOUBLE_EQ(s.world.box.friction, 0.35);
   EXPECT_EQ(s.world.box.pose, (std::array<double, 3>{3.0, -2.0, 0.0}));
@@ -303,6 +305,11 @@ TEST_F(ScenarioTest, BadEnumNamesTheOptions) {
 TEST_F(ScenarioTest, Vec3OfWrongLengthIsRejected) {
   EXPECT_THAT(LoadError(std::string(kHeader) + "world:\n  robot:\n    pose: [0, 0]\n"),
               StartsWith(At(5, "world.robot.pose")));
+}
+
+TEST_F(ScenarioTest, HandFrictionOutOfRangeIsRejected) {
+  EXPECT_THAT(LoadError(std::string(kHeader) + "world:\n  robot:\n    hand_friction: 3\n"),
+              StartsWith(At(5, "world.robot.hand_friction")));
 }
 
 TEST_F(ScenarioTest, SectionGivenAScalarIsRejected) {
