@@ -3,7 +3,8 @@
 # rubber hands' friction 0.7 (the model still has 0.3): 5 of 6 seated noiseless (d1 at 5, 7.5,
 # 10.5 kg in 108.7, 68.2, 57.9 s; d2 at 7.5, 10.5 kg in 145.8, 164.6 s; d2 5 kg falls in a side
 # nudge, its wheel against the bay's side wall), 6 of 6 with the seed sweeps' variability, no
-# fall (d2 in 154–195 s with 8–9 strokes: far from issue 17's targets there).
+# fall (d2 in 154–195 s with 8–9 strokes: far from issue 17's targets there); over seeds 1–5
+# with the variability 23 of 30, d1 15 of 15, d2 8 of 15, every failure a fall.
 # pilots/box_slot.yaml stays the stroke pilot.
 # Try it with
 #   build/dlmsim batch scenarios/box_slot_d[12]_*.yaml --set pilot=pilots/box_slot_push.yaml \
