@@ -1,11 +1,14 @@
 # EXPERIMENTAL, used by no scenario: the one-long-push pilot of issue 17 (work in progress).
-# Measured at the six box_slot scenarios, seed 3 (docs/slotting_notes.md, session 6), with the
-# rubber hands' friction 0.7 (the model still has 0.3): 4 of 6 seated noiseless (d1 at 5, 7.5,
-# 10.5 kg in 108.7, 68.2, 57.9 s; d2 10.5 kg in 164.6 s; d2 5 kg falls in a side nudge), 2 of
-# 6 with the seed sweeps' variability, no fall; at 0.3, 3 and 4 of 6, no fall.
+# Measured at the six box_slot scenarios, seed 3 (docs/slotting_notes.md, session 7), with the
+# rubber hands' friction 0.7 (the model still has 0.3): 5 of 6 seated noiseless (d1 at 5, 7.5,
+# 10.5 kg in 108.7, 68.2, 57.9 s; d2 at 7.5, 10.5 kg in 145.8, 164.6 s; d2 5 kg falls in a side
+# nudge, its wheel against the bay's side wall), 6 of 6 with the seed sweeps' variability, no
+# fall (d2 in 154–195 s with 8–9 strokes: far from issue 17's targets there); over seeds 1–5
+# with the variability 23 of 30, d1 15 of 15, d2 8 of 15, every failure a fall.
 # pilots/box_slot.yaml stays the stroke pilot.
 # Try it with
-#   build/dlmsim batch scenarios/box_slot_d[12]_*.yaml --set pilot=pilots/box_slot_push.yaml --jobs 1 --out DIR
+#   build/dlmsim batch scenarios/box_slot_d[12]_*.yaml --set pilot=pilots/box_slot_push.yaml \
+#     --set world.robot.hand_friction=0.7 --jobs 1 --out DIR
 #
 # Box slotting (paper §V-A, Fig. 5) as the paper's pilot did it: line up in π_s(P), then one
 # long push in π_s(D) that steers the box onto the bay's axis, and a final push only when the
@@ -36,14 +39,20 @@
 #    face's centre turns the box left; reach_gain: the hand on the side to go to reaches
 #    further, RHx); the stance the line-up takes is off-centre for the turn ahead (the paper's
 #    pre-contact alignment);
-#  - when to stop: the box seen home (seated: → seated_ease), a box that stops dead near the
+#  - when to stop: the box seen home (seated: → seated_ease; against the backrest, square
+#    within 0.05 rad and within 4 cm of the axis — the bay's play each side: a box lying
+#    against a side wall cannot be pushed nearer the axis, and with 3 cm the pilot pushed
+#    such a box to a stall again and again), a box that stops dead near the
 #    bay (halt_s: it hit the backrest or a wall's end — "once the box stops moving, the pilot
 #    ceases pushing"; → stop), the robot pitching on a box that will not give (stall), or the
 #    box nearly at the bay but not lined up with it (align_*: stop short, line up again
 #    off-centre and make the final push).
 # Stopping: the lean is eased in π_s(D) in 0.3 s with the hands still on the box (a box that
 # stopped dead under the lean spins the wheels; easing in D, which does not track the wheels'
-# speed, lets them grip again) and the hands are drawn off it; the pilot stays in π_s(D) until
+# speed, lets them grip again) and the hands are drawn off it — at the seat in 1 s
+# (seated_ease): the box is against the backrest, and easing a 0.16 rad lean in 0.3 s there
+# made the wheels drive forward into it and spin (odometry 3.6 m/s, torque at its 7 N·m
+# limit), and the switch to π_s(P) after it spun the robot round and over; the pilot stays in π_s(D) until
 # it sees the robot upright (pitch_below_rad) and not bouncing (speed_below 0.6 m/s: D does
 # not brake an upright robot rolling back, P does — held for 0.1 m/s, most releases ran to
 # their 4 s with the robot rolling back at 0.2–0.7 m/s), the hands off the face
@@ -70,7 +79,7 @@ phases:
              turn_tol_rad: 0.03, lookahead_m: 1.5, steer_lead: 1.0, tol_m: 0.02, align_tol_rad: 0.02,
              pre_slot_m: 0.5, min_ahead_m: 0.3, max_turn_rate_rad_s: 1.0}
     branches:
-      - {when: {box_seated_m: 0.012, box_seated_lateral_m: 0.03, box_seated_yaw_rad: 0.05, box_still_s: 0.5}, next: done}
+      - {when: {box_seated_m: 0.012, box_seated_lateral_m: 0.04, box_seated_yaw_rad: 0.05, box_still_s: 0.5}, next: done}
     until: {box_gap_below_m: 0.03, timeout_s: 25}
   - name: push
     behaviour: push_stroke
@@ -88,7 +97,7 @@ phases:
              stall_pitch_rad: 0.25, stall_s: 0.5, halt_s: 0.15, halt_within_m: 0.8,
              align_check_m: 1.0, align_mouth_m: 0.3, align_yaw_rad: 0.1, align_lateral_m: 0.08}
     branches:
-      - {when: {box_seated_m: 0.012, box_seated_lateral_m: 0.03, box_seated_yaw_rad: 0.05, box_still_s: 0.2}, next: seated_ease}
+      - {when: {box_seated_m: 0.012, box_seated_lateral_m: 0.04, box_seated_yaw_rad: 0.05, box_still_s: 0.2}, next: seated_ease}
       - {when: {behaviour_jammed: true, box_caught: right, caught_within_m: 0.015}, next: caught_right_ease}
       - {when: {behaviour_jammed: true, box_caught: left, caught_within_m: 0.015}, next: caught_left_ease}
       - {when: {behaviour_jammed: true, box_off_seat_m: 0.8}, next: probe_right}
@@ -113,14 +122,14 @@ phases:
     modes: {s: P}
     params: {hand_spread_m: -0.09, hand_down_m: 0.55}
     branches:
-      - {when: {box_seated_m: 0.012, box_seated_lateral_m: 0.03, box_seated_yaw_rad: 0.05, box_still_s: 0.5}, next: done}
+      - {when: {box_seated_m: 0.012, box_seated_lateral_m: 0.04, box_seated_yaw_rad: 0.05, box_still_s: 0.5}, next: done}
     until: {box_gap_above_m: 0.3, timeout_s: 10}
     next: approach
   - name: seated_ease
     behaviour: back_off
     modes: {s: D}
-    params: {ease_s: 0.3, retract_s: 0.5, retract: 0.9, speed_m_s: 0.0, hand_spread_m: -0.09, hand_down_m: 0.55}
-    until: {elapsed_s: 1.0, pitch_below_rad: 0.035, speed_below: 0.6, force_below_n: 15, box_gap_above_m: 0.03, timeout_s: 4}
+    params: {ease_s: 1.0, retract_s: 0.5, retract: 0.9, speed_m_s: 0.0, hand_spread_m: -0.09, hand_down_m: 0.55}
+    until: {elapsed_s: 1.5, pitch_below_rad: 0.035, speed_below: 0.6, force_below_n: 15, box_gap_above_m: 0.03, timeout_s: 4}
   - name: done
     behaviour: back_off
     modes: {s: P}
