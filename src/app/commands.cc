@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <iterator>
 #include <optional>
 #include <set>
 #include <sstream>
@@ -43,18 +44,21 @@ void CheckOperatorFile(const scenario::Scenario& s) {
 
 // The run directory's own copy of its inputs: scenario.resolved.yaml and the pilot file (or
 // trace) it names, as pilot.yaml (pilot.csv), so the directory repeats the run from anywhere.
-void WriteRunInputs(const scenario::Scenario& s, const std::string& out_dir) {
+// Written under temporary names, each added to `files` as {final, temporary} as it is made:
+// WriteRun renames them into place with the run's other files.
+void WriteRunInputs(const scenario::Scenario& s, const std::string& out_dir,
+                    std::vector<std::pair<std::string, std::string>>* files) {
   std::string pilot_ref = s.pilot;
   if (s.pilot != "neutral") {
     pilot_ref = "pilot" + std::filesystem::path(s.pilot).extension().string();
+    std::ifstream in(s.pilot, std::ios::binary);
+    const std::string content((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    if (!in.good() && !in.eof()) throw RuntimeError(s.pilot + ": cannot read the pilot file to copy it");
     const std::string copy = out_dir + "/" + pilot_ref;
-    const std::string tmp = copy + ".tmp";
-    std::error_code ec;
-    std::filesystem::copy_file(s.pilot, tmp, std::filesystem::copy_options::overwrite_existing, ec);
-    if (ec) throw RuntimeError(copy + ": cannot copy the pilot file " + s.pilot + " (" + ec.message() + ")");
-    RenameIntoPlace(tmp, copy);
+    files->push_back({copy, WriteFileToTemp(copy, content)});
   }
-  WriteFileAtomic(out_dir + "/scenario.resolved.yaml", scenario::ResolvedScenarioYaml(s, pilot_ref));
+  const std::string resolved = out_dir + "/scenario.resolved.yaml";
+  files->push_back({resolved, WriteFileToTemp(resolved, scenario::ResolvedScenarioYaml(s, pilot_ref))});
 }
 
 // FNV-1a over the files that define the robot and world: a cheap, stable model hash.
@@ -208,7 +212,6 @@ int RunCommand(const RunOptions& o) {
 
 int WriteRun(const RunOutput& o) {
   const scenario::Scenario& s = *o.scenario;
-  WriteRunInputs(s, o.out_dir);
   const sim::Simulation& simulation = *o.simulation;
   const sim::RunResult& r = *o.result;
   const std::string name = scenario::ScenarioName(s);
@@ -270,7 +273,9 @@ int WriteRun(const RunOutput& o) {
   // so a disk that fills now leaves the directory as it was; summary.json goes last.
   const std::string model_tmp = o.out_dir + "/model.xml.tmp";
   std::string log_tmp, states_tmp, summary_tmp;
+  std::vector<std::pair<std::string, std::string>> inputs;  // {final, temporary}
   try {
+    WriteRunInputs(s, o.out_dir, &inputs);
     if (o.streams) {
       o.streams->SealOutputs();
     } else {  // kept in memory (a live session)
@@ -290,12 +295,14 @@ int WriteRun(const RunOutput& o) {
     if (!log_tmp.empty()) RenameIntoPlace(log_tmp, o.out_dir + "/log.csv");
     if (!states_tmp.empty()) RenameIntoPlace(states_tmp, o.out_dir + "/states.bin");
     RenameIntoPlace(model_tmp, o.out_dir + "/model.xml");
+    for (const auto& [final_path, tmp] : inputs) RenameIntoPlace(tmp, final_path);
     RenameIntoPlace(summary_tmp, o.out_dir + "/summary.json");
   } catch (...) {
     if (o.streams) o.streams->DiscardOutputs();
     for (const std::string& tmp : {log_tmp, states_tmp, model_tmp, summary_tmp}) {
       if (!tmp.empty()) std::remove(tmp.c_str());
     }
+    for (const auto& input : inputs) std::remove(input.second.c_str());
     throw;
   }
   if (!o.quiet) PrintTable(name, r, o.out_dir, std::cout);

@@ -394,6 +394,9 @@ TEST_F(CliTest, APilotPathResolvesFromTheScenarioNotTheCurrentDirectory) {
   const std::string shipped = kSourceDir + "/scenarios/box_slot_d1_5kg.yaml";
   const Outcome from_root = Run({"validate", shipped}, "/");
   EXPECT_EQ(from_root.code, 0) << from_root.err;
+  const Outcome run_from_root =
+      Run({"run", shipped, "--set", "duration_s=0.05", "--quiet", "--out", dir_ + "/from_root"}, "/");
+  EXPECT_TRUE(run_from_root.code == 0 || run_from_root.code == 1) << run_from_root.err;
   std::filesystem::create_directories(dir_ + "/elsewhere");
   const std::string copy = dir_ + "/elsewhere/copy.yaml";
   std::filesystem::copy_file(shipped, copy, std::filesystem::copy_options::overwrite_existing);

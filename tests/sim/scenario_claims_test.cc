@@ -5,10 +5,15 @@
 // (Fig. 5B, Fig. 7). Tests that change a scenario
 // (overrides, other seeds) run it themselves, in their own files.
 #include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <string>
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include "sim/run_helpers.h"
+#include "test_paths.h"
 
 namespace dlmsim::sim {
 namespace {
@@ -103,6 +108,37 @@ TEST(CarryTest, LeaderTakesTheBarAlongTheArc) {
   EXPECT_LE(Metric(r, "bar_path_error_max_m"), 0.3);
   EXPECT_EQ(Metric(r, "mode_share_s_D"), 0.0);  // led in P/P
   EXPECT_LE(Metric(r, "interaction_force_peak_n"), 15.0);
+}
+
+// Every criterion of every shipped scenario says, in one line, what its value measures (the
+// verdict table's last column), and every run directory of the catalogue batch holds the
+// settings that repeat it: scenario.resolved.yaml, and the copy of its pilot file.
+TEST(CatalogueRunsTest, EveryCriterionSaysWhatItMeasuresAndEveryRunCanBeRepeated) {
+  const std::string dir = dlmsim::testing::CatalogueDir();
+  std::ifstream in(dir + "/batch.json");
+  const nlohmann::json batch = nlohmann::json::parse(in, nullptr, false);
+  ASSERT_FALSE(batch.is_discarded()) << dir << "/batch.json: run the ctest baseline_catalogue first";
+  int runs = 0;
+  for (const auto& run : batch["runs"]) {
+    const std::string run_dir = dir + "/" + run.value("id", "");
+    std::ifstream sin(run_dir + "/summary.json");
+    const nlohmann::json s = nlohmann::json::parse(sin, nullptr, false);
+    ASSERT_FALSE(s.is_discarded()) << run_dir;
+    ASSERT_FALSE(s["criteria"].empty()) << run_dir;
+    for (const auto& c : s["criteria"]) {
+      const std::string d = c.value("description", "");
+      EXPECT_FALSE(d.empty()) << run_dir << ": " << c.value("name", "");
+      EXPECT_EQ(d.find('\n'), std::string::npos) << run_dir << ": " << c.value("name", "");
+    }
+    EXPECT_EQ(s.value("scenario_resolved", ""), "scenario.resolved.yaml") << run_dir;
+    EXPECT_TRUE(std::filesystem::is_regular_file(run_dir + "/scenario.resolved.yaml")) << run_dir;
+    if (s.value("pilot", "neutral") != "neutral") {
+      const std::string ext = std::filesystem::path(s.value("pilot", "")).extension().string();
+      EXPECT_TRUE(std::filesystem::is_regular_file(run_dir + "/pilot" + ext)) << run_dir;
+    }
+    ++runs;
+  }
+  EXPECT_GE(runs, 19);
 }
 
 // The default run (`tools/dlmsim run` with no scenario is this scenario: cli_test
