@@ -82,6 +82,7 @@ int main(int argc, char** argv) {
                       "Stop after S s of simulated time (the replay of a live session that was quit)");
   dlmsim::render::VideoOptions run_video;
   bool run_plots = false;
+  run_video.option_prefix = "--video-";  // errors name --video-size, not render's --size
   run_cmd->add_option("--video", run_video.out_path, "When the run ends, render it to FILE.mp4 (as `dlmsim render`)");
   run_cmd->add_option("--video-camera", run_video.camera, "Camera for --video: follow (default), overview, top");
   run_cmd->add_option("--video-size", run_video.size, "Frame size for --video, WxH (default: the scene's 1280x720)");

@@ -65,13 +65,13 @@ int FontScale(int height) {
   return mjFONTSCALE_200;
 }
 
-void CheckCamera(const mjModel* m, const std::string& camera, const std::string& source) {
+void CheckCamera(const mjModel* m, const std::string& camera, const std::string& source, const std::string& option) {
   if (camera == kFollowCamera) {
     if (mj_name2id(m, mjOBJ_BODY, "base_link") < 0) {
       throw InputError(source + ": the follow camera needs a body 'base_link'");
     }
   } else if (mj_name2id(m, mjOBJ_CAMERA, camera.c_str()) < 0) {
-    throw InputError("--camera: unknown camera " + Quoted(camera) + " (expected one of: " + CameraNames(m) + ")");
+    throw InputError(option + ": unknown camera " + Quoted(camera) + " (expected one of: " + CameraNames(m) + ")");
   }
 }
 

@@ -36,7 +36,8 @@ struct PaintSettings {
 };
 
 // InputError unless `camera` is "follow" (needs a body base_link) or a camera of `m`.
-void CheckCamera(const mjModel* m, const std::string& camera, const std::string& source);
+void CheckCamera(const mjModel* m, const std::string& camera, const std::string& source,
+                 const std::string& option = "--camera");
 
 // The mjFONTSCALE_* that suits a frame `height` pixels high.
 int FontScale(int height);

@@ -52,28 +52,28 @@ std::string DefaultRunDir(const std::string& scenario_path, const std::vector<st
   return ThisBuild().source_dir + "/results/" + scenario::ScenarioName(s) + "-" + UtcStamp();
 }
 
-void ParseSize(const std::string& text, int* width, int* height) {
+void ParseSize(const std::string& text, int* width, int* height, const std::string& option) {
   const std::size_t x = text.find_first_of("xX");
   int w = 0, h = 0;
   if (x == std::string::npos || !ParseSide(text.substr(0, x), &w) || !ParseSide(text.substr(x + 1), &h) ||
       w < kMinSide || h < kMinSide || w > kMaxSide || h > kMaxSide || w % 2 || h % 2) {
-    throw InputError("--size: expected WxH with even W and H in [" + std::to_string(kMinSide) + ", " +
+    throw InputError(option + ": expected WxH with even W and H in [" + std::to_string(kMinSide) + ", " +
                      std::to_string(kMaxSide) + "], got " + Quoted(text));
   }
   *width = w;
   *height = h;
 }
 
-Preset ParsePreset(const std::string& text) {
+Preset ParsePreset(const std::string& text, const std::string& option) {
   if (text == "quality") return Preset::kQuality;
   if (text == "preview") return Preset::kPreview;
-  throw InputError("--preset: expected quality or preview, got " + Quoted(text));
+  throw InputError(option + ": expected quality or preview, got " + Quoted(text));
 }
 
 void CheckVideoOptions(const VideoOptions& o) {
   int w = 0, h = 0;
-  if (!o.size.empty()) ParseSize(o.size, &w, &h);
-  ParsePreset(o.preset);
+  if (!o.size.empty()) ParseSize(o.size, &w, &h, o.option_prefix + "size");
+  ParsePreset(o.preset, o.option_prefix + "preset");
   if (o.from_s != -1.0 && !(std::isfinite(o.from_s) && o.from_s >= 0.0)) {
     throw InputError("--from: expected a simulated time in seconds >= 0, got " + std::to_string(o.from_s));
   }
@@ -161,8 +161,8 @@ VideoStats RenderVideo(const VideoOptions& o) {
   const auto start = std::chrono::steady_clock::now();
   CheckVideoOptions(o);
   RenderSettings rs;
-  if (!o.size.empty()) ParseSize(o.size, &rs.width, &rs.height);
-  rs.preset = ParsePreset(o.preset);
+  if (!o.size.empty()) ParseSize(o.size, &rs.width, &rs.height, o.option_prefix + "size");
+  rs.preset = ParsePreset(o.preset, o.option_prefix + "preset");
   rs.camera = o.camera.empty() ? kFollowCamera : o.camera;
 
   namespace fs = std::filesystem;
@@ -192,14 +192,14 @@ VideoStats RenderVideo(const VideoOptions& o) {
 
   const std::string model_dir = o.model_dir.empty() ? DefaultModelDir() : o.model_dir;
   plant::ModelPtr model = plant::LoadModel(model_path);
-  CheckCamera(model.get(), rs.camera, model_path);
+  CheckCamera(model.get(), rs.camera, model_path, o.option_prefix + "camera");
 
   EncoderSettings es;
   es.width = rs.width > 0 ? rs.width : model->vis.global.offwidth;
   es.height = rs.height > 0 ? rs.height : model->vis.global.offheight;
   if (es.width % 2 || es.height % 2 || es.width < 16 || es.height < 16) {
     throw InputError(model_path + ": offscreen size " + std::to_string(es.width) + "x" + std::to_string(es.height) +
-                     " is not an even size of at least 16x16; pass --size");
+                     " is not an even size of at least 16x16; pass " + o.option_prefix + "size");
   }
   rs.width = es.width;
   rs.height = es.height;

@@ -34,6 +34,9 @@ struct VideoOptions {
   // Set by SIGINT/SIGTERM (app::InterruptWatch::flag): the render stops at its next frame,
   // removes its partial file and throws RuntimeError. Null: not watched.
   const std::atomic<int>* stop_signal = nullptr;
+  // How the command line spells these options, for errors: "--" (render's --size, --preset,
+  // --camera) or "--video-" (run's --video-size, ...).
+  std::string option_prefix = "--";
 };
 
 struct VideoStats {
@@ -42,10 +45,11 @@ struct VideoStats {
   double wall_s = 0.0;
 };
 
-// "WxH" with even W, H in [16, 4096] (yuv420p needs even sizes). InputError otherwise.
-void ParseSize(const std::string& text, int* width, int* height);
-// "quality" | "preview". InputError otherwise.
-Preset ParsePreset(const std::string& text);
+// "WxH" with even W, H in [16, 4096] (yuv420p needs even sizes). InputError naming `option`
+// otherwise.
+void ParseSize(const std::string& text, int* width, int* height, const std::string& option = "--size");
+// "quality" | "preview". InputError naming `option` otherwise.
+Preset ParsePreset(const std::string& text, const std::string& option = "--preset");
 // The checks that need no run: size, preset, fps, the clip's times, and a writable FILE.mp4
 // in an existing directory. `dlmsim run --video` calls it before simulating. InputError on
 // bad input.

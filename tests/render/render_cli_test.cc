@@ -276,6 +276,10 @@ TEST_F(RenderCli, BadInputIsExit2WithOneLine) {
       {{"render", run(), "--out", dir() + "/a.mp4", "--from", "1.5", "--to", "1"}, "--to"},
       {{"render", run(), "--out", dir() + "/a.mp4", "--from", "30"}, "--from: expected a time within the run's"},
       {{"render", run(), "--out", dir() + "/a.mp4", "--to", "nan"}, "--to"},
+      // run --video's options are named as run spells them, before anything is simulated.
+      {{"run", kScenario, "--out", dir() + "/v", "--video", dir() + "/a.mp4", "--video-size", "huge"}, "--video-size:"},
+      {{"run", kScenario, "--out", dir() + "/v", "--video", dir() + "/a.mp4", "--video-preset", "ultra"},
+       "--video-preset:"},
   };
   for (const auto& c : cases) {
     const Outcome o = Invoke(Cat({kBinary}, c.args), dir());
