@@ -81,9 +81,11 @@ void MoveIntoPlace(const std::string& tmp, const std::string& final_dir) {
   fs::remove_all(tmp, ec);  // now the older run
 }
 
+// One signal, to the worker's group (it leads it: setpgid in both processes). Sending it to
+// the pid as well would be a second SIGTERM whenever the worker's handler ran in between, and
+// a worker's second signal kills it at once, losing the record its first one keeps.
 void KillGroup(const Active& a, int sig = SIGKILL) {
-  ::kill(-a.pid, sig);
-  ::kill(a.pid, sig);
+  if (::kill(-a.pid, sig) != 0) ::kill(a.pid, sig);
 }
 
 }  // namespace
