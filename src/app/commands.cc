@@ -51,11 +51,8 @@ void WriteRunInputs(const scenario::Scenario& s, const std::string& out_dir,
   std::string pilot_ref = s.pilot;
   if (s.pilot != "neutral") {
     pilot_ref = "pilot" + std::filesystem::path(s.pilot).extension().string();
-    std::ifstream in(s.pilot, std::ios::binary);
-    const std::string content((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-    if (!in.good() && !in.eof()) throw RuntimeError(s.pilot + ": cannot read the pilot file to copy it");
     const std::string copy = out_dir + "/" + pilot_ref;
-    files->push_back({copy, WriteFileToTemp(copy, content)});
+    files->push_back({copy, CopyFileToTemp(s.pilot, copy)});
   }
   const std::string resolved = out_dir + "/scenario.resolved.yaml";
   files->push_back({resolved, WriteFileToTemp(resolved, scenario::ResolvedScenarioYaml(s, pilot_ref))});

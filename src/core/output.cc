@@ -7,6 +7,7 @@
 #include <cstring>
 #include <ctime>
 #include <filesystem>
+#include <memory>
 
 #include "core/error.h"
 
@@ -34,6 +35,8 @@ int WriteAll(int fd, const char* data, std::size_t n) {
   throw InputError(msg);
 }
 
+constexpr std::size_t kCopyChunk = std::size_t{1} << 20;
+
 }  // namespace
 
 bool IsStorageError(int err) { return err == ENOSPC || err == EDQUOT || err == EIO || err == EFBIG; }
@@ -50,6 +53,34 @@ std::string WriteFileToTemp(const std::string& path, const std::string& content)
     // A full disk is the run's trouble (exit 3), not its input's.
     ThrowWriteError(path + ": write failed", err);
   }
+  return tmp;
+}
+
+std::string CopyFileToTemp(const std::string& source, const std::string& path) {
+  const int in = ::open(source.c_str(), O_RDONLY | O_CLOEXEC);
+  if (in < 0) throw RuntimeError(source + ": cannot read it to copy it (" + std::strerror(errno) + ")");
+  const std::string tmp = path + ".tmp." + std::to_string(::getpid());
+  const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+  if (fd < 0) {
+    const int err = errno;
+    ::close(in);
+    ThrowWriteError(path + ": cannot write", err);
+  }
+  int read_err = 0, err = 0;
+  const auto buf = std::make_unique<char[]>(kCopyChunk);
+  while (err == 0) {
+    const ssize_t n = ::read(in, buf.get(), kCopyChunk);
+    if (n < 0 && errno == EINTR) continue;
+    if (n < 0) read_err = errno;
+    if (n <= 0) break;
+    err = WriteAll(fd, buf.get(), static_cast<std::size_t>(n));
+  }
+  ::close(in);
+  if (err == 0 && read_err == 0 && ::fsync(fd) != 0 && errno != EINVAL) err = errno;
+  if (::close(fd) != 0 && err == 0 && errno != EINTR) err = errno;
+  if (err != 0 || read_err != 0) ::unlink(tmp.c_str());
+  if (read_err != 0) throw RuntimeError(source + ": cannot read it to copy it (" + std::strerror(read_err) + ")");
+  if (err != 0) ThrowWriteError(path + ": write failed", err);
   return tmp;
 }
 

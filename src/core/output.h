@@ -16,6 +16,9 @@ void WriteFileAtomic(const std::string& path, const std::string& content);
 // The two halves of WriteFileAtomic, for a set of files that take their final names
 // together: the temporary file written and synced (its name returned), then the rename.
 std::string WriteFileToTemp(const std::string& path, const std::string& content);
+// As WriteFileToTemp with the bytes of the file `source`, copied in pieces (a recorded trace
+// can be GBs). A source that cannot be read is a RuntimeError naming it.
+std::string CopyFileToTemp(const std::string& source, const std::string& path);
 void RenameIntoPlace(const std::string& tmp, const std::string& path);
 
 // A file written while a run goes on (log.csv, states.bin, a trace): bytes pass through a
