@@ -50,45 +50,20 @@ std::string ColumnName(std::size_t index, int columns = kTraceColumnCount) { ret
 }
 
 // Throws at the first NUL byte or invalid UTF-8 sequence (overlong forms, surrogates and
-// code points beyond U+10FFFF included), naming its line and the column it falls in.
-void CheckBytes(std::string_view text, const std::string& source) {
-  const auto fail = [&](std::size_t at, const std::string& what) {
-    const std::size_t line_start = text.rfind('\n', at == 0 ? 0 : at - 1);
-    const std::size_t from = (line_start == std::string_view::npos || at == 0) ? 0 : line_start + 1;
-    const auto line = 1 + std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(from), '\n');
-    const auto commas = std::count(text.begin() + static_cast<std::ptrdiff_t>(from),
-                                   text.begin() + static_cast<std::ptrdiff_t>(at), ',');
-    Fail(source, static_cast<std::size_t>(line), ColumnName(static_cast<std::size_t>(commas)), what);
-  };
-  for (std::size_t i = 0; i < text.size();) {
-    if (text[i] == '\0') fail(i, "NUL byte (not a text file)");
-    const std::size_t n = Utf8SequenceLength(text, i);
-    if (n == 0) fail(i, "not valid UTF-8");
+// code points beyond U+10FFFF included) of one line (its CR included, no LF), naming the line
+// and the column the byte falls in. A LF never lies inside a valid sequence, so checking line
+// by line finds what checking the whole text would.
+void CheckLineBytes(std::string_view line, std::size_t number, const std::string& source) {
+  for (std::size_t i = 0; i < line.size();) {
+    const char* what = line[i] == '\0' ? "NUL byte (not a text file)" : nullptr;
+    const std::size_t n = what ? 0 : Utf8SequenceLength(line, i);
+    if (n == 0) {
+      const auto commas = std::count(line.begin(), line.begin() + static_cast<std::ptrdiff_t>(i), ',');
+      Fail(source, number, ColumnName(static_cast<std::size_t>(commas)), what ? what : "not valid UTF-8");
+    }
     i += n;
   }
 }
-
-// Yields lines without their LF (and a CR before it); no empty line after a final LF.
-class Lines {
- public:
-  explicit Lines(std::string_view text) : text_(text) {}
-  bool Next(std::string_view* line) {
-    if (pos_ >= text_.size()) return false;
-    std::size_t end = text_.find('\n', pos_);
-    if (end == std::string_view::npos) end = text_.size();
-    *line = text_.substr(pos_, end - pos_);
-    if (!line->empty() && line->back() == '\r') line->remove_suffix(1);
-    pos_ = end + 1;
-    ++number_;
-    return true;
-  }
-  std::size_t number() const { return number_; }  // 1-based number of the line last returned
-
- private:
-  std::string_view text_;
-  std::size_t pos_ = 0;
-  std::size_t number_ = 0;
-};
 
 // Names the first column that makes the header differ from the format it is closest to:
 // the current one when it names u_fb or fresh, else the original. Returns the column count.
@@ -157,6 +132,103 @@ double AngleLimit(int column) {
 }
 
 bool IsFlagColumn(int column) { return column >= kColUs; }
+
+std::string Bytes(std::uint64_t n) { return std::to_string(n) + " bytes"; }
+std::string LimitText(std::uint64_t bytes) {
+  if (bytes != 0 && bytes % (std::uint64_t{1} << 30) == 0) return std::to_string(bytes >> 30) + " GiB";
+  if (bytes != 0 && bytes % (std::uint64_t{1} << 20) == 0) return std::to_string(bytes >> 20) + " MiB";
+  return Bytes(bytes);
+}
+
+// Checks and parses a trace one line at a time, as ParseTrace and ReadTraceFile feed it: the
+// text in memory or the file in pieces, with the same verdict and message for the same bytes.
+class TraceParser {
+ public:
+  TraceParser(const std::string& source, const TraceLimits& limits, std::uint64_t total_bytes)
+      : source_(source), limits_(limits), total_bytes_(total_bytes) {
+    trace_.source = source;
+  }
+
+  // One line without its LF; `line` may end in CR.
+  void Line(std::string_view line) {
+    const std::size_t n = ++number_;
+    bytes_ += line.size() + 1;
+    if (line.size() > limits_.max_line_bytes) {
+      Fail(source_, n, "t",
+           "line of " + Bytes(line.size()) + "; a trace line is at most " + Bytes(limits_.max_line_bytes) +
+               " (a row is about 270)");
+    }
+    if (n == 1 && line.starts_with("\xEF\xBB\xBF")) {
+      Fail(source_, 1, "t", "the file starts with a UTF-8 byte-order mark; save it without one" + HeaderHint());
+    }
+    CheckLineBytes(line, n, source_);
+    if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
+    if (n == 1) {
+      if (line.empty()) {
+        blank_header_ = true;
+      } else {
+        columns_ = CheckHeader(line, source_);
+      }
+      return;
+    }
+    if (line.empty()) {
+      if (first_blank_ == 0) first_blank_ = n;
+      return;
+    }
+    if (blank_header_) Fail(source_, 1, "t", "line 1 is blank; it must be the header" + HeaderHint());
+    // Blank lines may only end the file.
+    if (first_blank_ != 0) Fail(source_, first_blank_, "t", "blank line inside the trace (rows must be contiguous)");
+    if (trace_.samples.size() >= limits_.max_rows) {
+      Fail(source_, n, "t",
+           "more than " + std::to_string(limits_.max_rows) +
+               " rows; a trace is limited to that (12 h at 200 Hz by default: it is held in memory while it is "
+               "replayed)");
+    }
+    HmiSample s;
+    bool fresh = true;
+    if (const RowError e = ParseTraceRow(line, columns_, previous_t_, &s, &fresh)) {
+      Fail(source_, n, TraceColumnName(static_cast<std::size_t>(e.column), columns_),
+           DescribeRowError(e, columns_, previous_t_));
+    }
+    previous_t_ = s.time_s;
+    s.seq = static_cast<std::uint32_t>(trace_.samples.size() + 1);
+    trace_.samples.push_back(s);
+    trace_.fresh.push_back(fresh ? 1 : 0);
+    if (trace_.samples.size() == kEstimateAfterRows) Reserve();
+  }
+
+  Trace Finish() && {
+    const std::string empty_hint = " (expected the header '" + std::string(kTraceHeader) + "' and at least one row)";
+    if (number_ == 0 || blank_header_) Fail(source_, 1, "t", "empty file" + empty_hint);
+    if (trace_.samples.empty()) {
+      Fail(source_, 2, "t", "no data rows after the header (a trace needs at least one HMI sample)");
+    }
+    return std::move(trace_);
+  }
+
+ private:
+  // The rows to come, from the bytes per row so far: one allocation instead of the doubling
+  // vector's transient 1.5x for a long recording.
+  static constexpr std::size_t kEstimateAfterRows = 1024;
+  void Reserve() {
+    const double per_row = static_cast<double>(bytes_) / static_cast<double>(number_);
+    const double rows = 1.02 * static_cast<double>(total_bytes_) / per_row + 16.0;
+    const auto want = static_cast<std::size_t>(std::min(rows, static_cast<double>(limits_.max_rows)));
+    trace_.samples.reserve(want);
+    trace_.fresh.reserve(want);
+  }
+
+  const std::string& source_;
+  const TraceLimits limits_;
+  const std::uint64_t total_bytes_;
+  Trace trace_;
+  std::size_t number_ = 0;  // 1-based number of the line last given
+  std::uint64_t bytes_ = 0;
+  int columns_ = kTraceColumnCount;
+  bool blank_header_ = false;
+  std::size_t first_blank_ = 0;  // line number of a blank line seen after the header
+  double previous_t_ = std::nan("");
+};
 
 }  // namespace
 
@@ -267,62 +339,23 @@ std::string DescribeRowError(const RowError& e, int columns, double previous_t_s
   return "expected 0 (P) or 1 (D), got " + Shown(f);
 }
 
-Trace ParseTrace(const std::string& text, const std::string& source) {
-  if (text.size() > kMaxTraceBytes) {
-    throw InputError(source + ": trace is " + std::to_string(text.size()) +
-                     " bytes; trace files are limited to 64 MiB");
+Trace ParseTrace(const std::string& text, const std::string& source, const TraceLimits& limits) {
+  if (text.size() > limits.max_bytes) {
+    throw InputError(source + ": trace is " + Bytes(text.size()) + "; trace files are limited to " +
+                     LimitText(limits.max_bytes));
   }
-  const std::string empty_hint = " (expected the header '" + std::string(kTraceHeader) + "' and at least one row)";
-  if (text.starts_with("\xEF\xBB\xBF")) {
-    Fail(source, 1, "t", "the file starts with a UTF-8 byte-order mark; save it without one" + HeaderHint());
+  TraceParser parser(source, limits, text.size());
+  const std::string_view all(text);
+  for (std::size_t pos = 0; pos < all.size();) {
+    std::size_t end = all.find('\n', pos);
+    if (end == std::string_view::npos) end = all.size();
+    parser.Line(all.substr(pos, end - pos));
+    pos = end + 1;
   }
-  CheckBytes(text, source);
-
-  Lines lines(text);
-  std::string_view line;
-  if (!lines.Next(&line)) Fail(source, 1, "t", "empty file" + empty_hint);
-  if (line.empty()) {
-    std::string_view rest;
-    while (lines.Next(&rest)) {
-      if (!rest.empty()) Fail(source, 1, "t", "line 1 is blank; it must be the header" + HeaderHint());
-    }
-    Fail(source, 1, "t", "empty file" + empty_hint);
-  }
-  const int columns = CheckHeader(line, source);
-
-  Trace trace;
-  trace.source = source;
-  const auto rows = static_cast<std::size_t>(std::count(text.begin(), text.end(), '\n'));
-  trace.samples.reserve(rows);
-  trace.fresh.reserve(rows);
-  std::size_t first_blank = 0;  // line number of a blank line seen after the header
-  double previous_t = std::nan("");
-  while (lines.Next(&line)) {
-    const std::size_t n = lines.number();
-    if (line.empty()) {
-      if (first_blank == 0) first_blank = n;
-      continue;
-    }
-    // Blank lines may only end the file.
-    if (first_blank != 0) Fail(source, first_blank, "t", "blank line inside the trace (rows must be contiguous)");
-    HmiSample s;
-    bool fresh = true;
-    if (const RowError e = ParseTraceRow(line, columns, previous_t, &s, &fresh)) {
-      Fail(source, n, TraceColumnName(static_cast<std::size_t>(e.column), columns),
-           DescribeRowError(e, columns, previous_t));
-    }
-    previous_t = s.time_s;
-    s.seq = static_cast<std::uint32_t>(trace.samples.size() + 1);
-    trace.samples.push_back(s);
-    trace.fresh.push_back(fresh ? 1 : 0);
-  }
-  if (trace.samples.empty()) {
-    Fail(source, 2, "t", "no data rows after the header (a trace needs at least one HMI sample)");
-  }
-  return trace;
+  return std::move(parser).Finish();
 }
 
-Trace ReadTraceFile(const std::string& path) {
+Trace ReadTraceFile(const std::string& path, const TraceLimits& limits) {
   namespace fs = std::filesystem;
   std::error_code ec;
   const fs::file_status st = fs::status(path, ec);
@@ -331,15 +364,34 @@ Trace ReadTraceFile(const std::string& path) {
   const std::uintmax_t size = fs::file_size(path, ec);
   if (ec) throw InputError(path + ": cannot open trace file (" + ec.message() + ")");
   // Checked before reading so a huge file costs nothing.
-  if (size > kMaxTraceBytes) {
-    throw InputError(path + ": file is " + std::to_string(size) + " bytes; trace files are limited to 64 MiB");
+  if (size > limits.max_bytes) {
+    throw InputError(path + ": file is " + Bytes(size) + "; trace files are limited to " + LimitText(limits.max_bytes));
   }
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(path + ": cannot open trace file");
-  std::string text(static_cast<std::size_t>(size), '\0');
-  in.read(text.data(), static_cast<std::streamsize>(size));
-  if (in.gcount() != static_cast<std::streamsize>(size)) throw InputError(path + ": cannot read trace file");
-  return ParseTrace(text, path);
+  // In pieces: memory holds the parsed rows, never the text (a recording of hours is GBs).
+  TraceParser parser(path, limits, size);
+  constexpr std::size_t kChunk = std::size_t{1} << 20;
+  std::string buf;  // the unfinished line, then the next piece after it
+  std::uintmax_t read = 0;
+  while (in) {
+    const std::size_t kept = buf.size();
+    buf.resize(kept + kChunk);
+    in.read(buf.data() + kept, static_cast<std::streamsize>(kChunk));
+    const auto got = static_cast<std::size_t>(in.gcount());
+    read += got;
+    buf.resize(kept + got);
+    std::size_t pos = 0;
+    for (std::size_t end; (end = buf.find('\n', pos)) != std::string::npos; pos = end + 1) {
+      parser.Line(std::string_view(buf).substr(pos, end - pos));
+    }
+    buf.erase(0, pos);
+    // A line longer than the limit fails here, before the next piece is appended to it.
+    if (buf.size() > limits.max_line_bytes) parser.Line(buf);
+  }
+  if (in.bad() || read != size) throw InputError(path + ": cannot read trace file");
+  if (!buf.empty()) parser.Line(buf);
+  return std::move(parser).Finish();
 }
 
 char* FormatTraceRow(const HmiSample& s, bool fresh, char* out) {
@@ -377,15 +429,18 @@ void WriteTraceFile(const std::string& path, const std::vector<HmiSample>& sampl
   WriteFileAtomic(path, FormatTrace(samples, fresh));
 }
 
-TraceReplay::TraceReplay(const Trace& trace) : rows_(trace.samples) {
+TraceReplay::TraceReplay(const Trace& trace) : TraceReplay(Trace(trace)) {}
+
+TraceReplay::TraceReplay(Trace&& trace) : rows_(std::move(trace.samples)) {
   const std::string name = trace.source.empty() ? "trace" : trace.source;
   if (rows_.empty()) throw InputError(name + ": trace has no rows to replay");
   if (!trace.fresh.empty() && trace.fresh.size() != rows_.size()) {
     throw InputError(name + ": " + std::to_string(trace.fresh.size()) + " fresh flags for " +
                      std::to_string(rows_.size()) + " rows");
   }
-  fresh_.resize(rows_.size(), 1);
-  for (std::size_t i = 0; i < trace.fresh.size(); ++i) fresh_[i] = trace.fresh[i] != 0 ? 1 : 0;
+  fresh_ = std::move(trace.fresh);
+  if (fresh_.empty()) fresh_.assign(rows_.size(), 1);
+  for (auto& f : fresh_) f = f != 0 ? 1 : 0;
   times_.reserve(rows_.size());
   for (std::size_t i = 0; i < rows_.size(); ++i) {
     const double t = rows_[i].time_s;

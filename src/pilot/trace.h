@@ -21,6 +21,7 @@
 #include <numbers>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 #include "core/types.h"
@@ -39,8 +40,15 @@ inline constexpr std::string_view kTraceHeader =
 inline constexpr std::string_view kTraceHeaderV1 =
     "t,theta_h,dtheta_h,phi_h,dphi_h,mz_h,ql0,ql1,ql2,ql3,qr0,qr1,qr2,qr3,u_s,u_y,u_a";
 
-// Larger than any plausible recording (64 MiB ≈ 4.5 h at 200 Hz); bounds memory and time.
-inline constexpr std::size_t kMaxTraceBytes = std::size_t{64} << 20;
+// What a reader accepts. A trace is held in memory while it is replayed, 129 bytes a row
+// (TraceReplay), and read without its text: ReadTraceFile takes the file in 1 MiB pieces. The
+// defaults bound that: 12 h of 200 Hz rows is 8.64 million rows, 1.1 GB replayed; a recorded
+// row is about 270 bytes of text, so such a file is about 2.3 GB, within max_bytes.
+struct TraceLimits {
+  std::size_t max_rows = std::size_t{12} * 3600 * 200;
+  std::uint64_t max_bytes = std::uint64_t{4} << 30;   // a file's is checked by size before reading
+  std::size_t max_line_bytes = std::size_t{1} << 20;  // bounds the unfinished line a reader holds
+};
 // What the HMI can physically reach (models/hmi.xml: hmi_pitch range ±0.6, hmi_yaw ±π/3;
 // trace_test checks these against the model). The yaw slack absorbs π/3 not being a double.
 inline constexpr double kTraceMaxThetaH = 0.6;
@@ -86,9 +94,9 @@ std::string DescribeRowError(const RowError& e, int columns, double previous_t_s
 // The column's name as messages show it (a field past the last column: "#20 (after fresh)").
 std::string TraceColumnName(std::size_t index, int columns);
 
-// Reads and checks a trace file (see ParseTrace); a missing, unreadable, non-regular or
-// larger than kMaxTraceBytes file is an InputError naming it.
-Trace ReadTraceFile(const std::string& path);
+// Reads and checks a trace file (see ParseTrace), in pieces; a missing, unreadable,
+// non-regular or larger than limits.max_bytes file is an InputError naming it.
+Trace ReadTraceFile(const std::string& path, const TraceLimits& limits = {});
 
 // Parses trace text; `source` names it in error messages. Accepts LF or CRLF line ends, an
 // optional final newline and blank lines after the last row (and nowhere else). Rejects:
@@ -97,8 +105,10 @@ Trace ReadTraceFile(const std::string& path);
 // exactly the header's number of fields, numbers with anything but a full std::from_chars parse (no spaces, no '+'),
 // NaN/infinite/out-of-double-range values, t < 0 or not strictly increasing, u_* other than
 // 0 or 1, u_fb or fresh other than 0 or 1, |theta_h| > kTraceMaxThetaH, |phi_h| > kTraceMaxPhiH, |q| > kTraceMaxArmQ,
-// NUL bytes, invalid UTF-8 (including a byte-order mark before the header) and text larger than kMaxTraceBytes.
-Trace ParseTrace(const std::string& text, const std::string& source);
+// NUL bytes, invalid UTF-8 (including a byte-order mark before the header), and anything past
+// `limits`: text larger than max_bytes, more than max_rows rows, a line over max_line_bytes.
+// Errors come in file order: the first line with something wrong is the one named.
+Trace ParseTrace(const std::string& text, const std::string& source, const TraceLimits& limits = {});
 
 // kTraceHeader plus one row per sample, LF line ends, doubles as "%.17g" (locale-independent,
 // so ParseTrace gives back bit-identical values), u_*, u_fb and fresh as 0/1. `fresh` has one
@@ -132,6 +142,7 @@ class TraceReplay {
   // Copies the rows. Throws InputError (naming trace.source) when the trace has no rows or
   // its times are not finite and strictly increasing (a hand-built Trace; ParseTrace's are).
   explicit TraceReplay(const Trace& trace);
+  explicit TraceReplay(Trace&& trace);  // takes the rows over: a long recording is not held twice
 
   void Sample(double t_s, HmiSample* out) const;
   bool Fresh(double t_s) const;
@@ -150,6 +161,7 @@ class TraceReplay {
 class TraceSource final : public SampleSource {
  public:
   explicit TraceSource(const Trace& trace) : replay_(trace) {}
+  explicit TraceSource(Trace&& trace) : replay_(std::move(trace)) {}
   bool Sample(double t_s, HmiSample* out) override {
     replay_.Sample(t_s, out);
     return replay_.Fresh(t_s);

@@ -6,7 +6,6 @@
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
-#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <limits>
@@ -124,6 +123,22 @@ std::string ParseTraceError(const std::string& source, const std::string& text) 
   }
   return "(no error)";
 }
+std::string ParseTraceError(const std::string& text, const TraceLimits& limits) {
+  try {
+    ParseTrace(text, "x.csv", limits);
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "(no error)";
+}
+std::string ReadError(const std::string& path, const TraceLimits& limits = {}) {
+  try {
+    ReadTraceFile(path, limits);
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "(no error)";
+}
 int Col(std::string_view name) {
   for (int c = 0; c < kTraceColumnCount; ++c) {
     if (kTraceColumns[static_cast<std::size_t>(c)] == name) return c;
@@ -160,6 +175,38 @@ TEST_F(TraceTest, RoundTripIsBitIdentical) {
   EXPECT_EQ(read.source, path);
   for (std::size_t i = 0; i < in.size(); ++i) ExpectBitIdentical(in[i], read.samples[i]);
   EXPECT_EQ(FormatTrace(read.samples), FormatTrace(in));  // and the text is stable
+}
+
+// A file is read in 1 MiB pieces: rows across the pieces' seams, CRLF line ends and an error
+// several pieces in come out as they do from the text in memory.
+TEST_F(TraceTest, AFileReadInPiecesEqualsItsTextParsed) {
+  const std::vector<HmiSample> in = RandomSamples(12000, 200.0, 7);  // about 3.3 MB
+  std::string text = FormatTrace(in);
+  ASSERT_GT(text.size(), std::size_t{3} << 20);
+  for (const bool crlf : {false, true}) {
+    std::string t = text;
+    if (crlf) {
+      for (std::size_t at = 0; (at = t.find('\n', at)) != std::string::npos; at += 2) t.insert(at, 1, '\r');
+    }
+    const Trace parsed = ParseTrace(t, "mem");
+    const Trace read = ReadTraceFile(Write(t));
+    ASSERT_EQ(read.samples.size(), in.size());
+    // %.17g reads back to the same bits: the same text is the same rows.
+    EXPECT_TRUE(FormatTrace(read.samples, read.fresh) == text) << (crlf ? "CRLF" : "LF");
+    EXPECT_TRUE(FormatTrace(parsed.samples, parsed.fresh) == text) << (crlf ? "CRLF" : "LF");
+    EXPECT_EQ(read.samples.back().seq, in.size());
+  }
+  // Row 10001 (line 10002) broken: named by its line, from the third piece.
+  const std::size_t line_start = [&] {
+    std::size_t at = 0;
+    for (int n = 1; n < 10002; ++n) at = text.find('\n', at) + 1;
+    return at;
+  }();
+  text.replace(line_start, text.find(',', line_start) - line_start, "x");
+  ASSERT_GT(line_start, std::size_t{2} << 20);
+  const std::string path = Write(text);
+  EXPECT_THAT(ReadError(path), HasSubstr(path + ":10002: column t: expected a number, got 'x'"));
+  EXPECT_THAT(ParseTraceError(text, TraceLimits{}), HasSubstr("x.csv:10002: column t: expected a number, got 'x'"));
 }
 
 TEST_F(TraceTest, FormatIsTheDocumentedCsv) {
@@ -336,19 +383,31 @@ TEST_F(TraceTest, BadRowShapesAndFileLevelErrors) {
   }
   EXPECT_LT(Error(cases[15].text).size(), 200u) << "long tokens are cut in messages";
 
-  // Over 64 MiB: refused as a whole (there is no line to blame), by size, before reading.
+  // Over the byte limit (4 GiB): refused as a whole (there is no line to blame), by size,
+  // before reading.
   const std::string big = Dir() + "/big.csv";
   { std::ofstream(big, std::ios::binary) << h; }
-  std::filesystem::resize_file(big, kMaxTraceBytes + 1);  // sparse: costs no disk
+  const TraceLimits limits;
+  std::filesystem::resize_file(big, limits.max_bytes + 1);  // sparse: costs no disk
   try {
     ReadTraceFile(big);
     ADD_FAILURE() << "expected an InputError";
   } catch (const InputError& e) {
-    EXPECT_THAT(e.what(), HasSubstr(big + ": file is 67108865 bytes"));
-    EXPECT_THAT(e.what(), HasSubstr("limited to 64 MiB"));
+    EXPECT_THAT(e.what(), HasSubstr(big + ": file is 4294967297 bytes"));
+    EXPECT_THAT(e.what(), HasSubstr("limited to 4 GiB"));
   }
   std::filesystem::remove(big);
-  EXPECT_THAT(Error(std::string(kMaxTraceBytes + 1, ' ')), HasSubstr("x.csv: trace is 67108865 bytes"));
+  // The same limits, small, in memory and in a file: the row that goes past is named.
+  const TraceLimits small{.max_rows = 2, .max_bytes = 1000, .max_line_bytes = 120};
+  EXPECT_THAT(ParseTraceError(Good(), small), HasSubstr("x.csv:4: column t: more than 2 rows"));
+  const std::string three = Write(Good());
+  EXPECT_THAT(ReadError(three, small), HasSubstr(three + ":4: column t: more than 2 rows"));
+  EXPECT_THAT(ParseTraceError(Good() + std::string(1001 - Good().size(), '\n'), small),
+              HasSubstr("x.csv: trace is 1001 bytes; trace files are limited to 1000 bytes"));
+  const std::string long_line = h + std::string(200, '0') + "\n";
+  EXPECT_THAT(ParseTraceError(long_line, small), HasSubstr("x.csv:2: column t: line of 200 bytes"));
+  const std::string long_file = Write(long_line);
+  EXPECT_THAT(ReadError(long_file, small), HasSubstr(long_file + ":2: column t: line of 200 bytes"));
 
   const std::string missing = Dir() + "/missing.csv";
   EXPECT_THROW(
