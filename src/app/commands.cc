@@ -275,7 +275,7 @@ int WriteRun(const RunOutput& o) {
     WriteRunInputs(s, o.out_dir, &inputs);
     if (o.streams) {
       o.streams->SealOutputs();
-    } else {  // kept in memory (a live session)
+    } else {  // kept in memory
       log_tmp = WriteFileToTemp(o.out_dir + "/log.csv", simulation.log().ToCsv());
       states_tmp = WriteFileToTemp(o.out_dir + "/states.bin", simulation.state_log().Serialize());
     }

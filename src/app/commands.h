@@ -41,8 +41,9 @@ struct RunOutput {
   std::chrono::steady_clock::time_point wall_start;  // summary.json's wall_time_s runs from here to its write
   bool quiet = false;
   Json extra = Json::object();
-  // The run's streamed outputs (dlmsim run): sealed, then renamed into place with the rest.
-  // Null: the log and states are written from memory (a live session).
+  // The run's streamed outputs (dlmsim run, dlmsim live): sealed, then renamed into place
+  // with the rest. Null: the log and states are written from memory (a Simulation without
+  // SimOptions::out_dir).
   sim::Simulation* streams = nullptr;
 };
 int WriteRun(const RunOutput& o);

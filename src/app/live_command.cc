@@ -10,7 +10,6 @@
 #include "core/error.h"
 #include "core/output.h"
 #include "live/session.h"
-#include "pilot/trace.h"
 
 namespace dlmsim::app {
 namespace {
@@ -65,17 +64,23 @@ int LiveCommand(const LiveOptions& o) {
   config.headless = o.headless;
   config.out_dir = out_dir;
   config.notices = &std::cout;
+  config.stream_outputs = true;  // log, states and the trace go to disk as the person drives
   live::LiveSession session(s, sim::DefaultPaths(), config);
   const live::LiveResult r = session.Run();
-  const sim::Simulation& simulation = session.simulation();
+  sim::Simulation& simulation = session.mutable_simulation();
+  if (r.run.output_failed) {
+    // A full disk mid-session: as dlmsim run, nothing of the record takes a final name.
+    simulation.DiscardOutputs();
+    throw RuntimeError(r.run.error_reason);
+  }
 
-  // The operator's recording, and the offline replay of this session (same verdict,
-  // bit-identical trajectory); none when the clock never started (no tick to record).
+  // The operator's recording (streamed to trace.csv, committed with the rest), and the
+  // offline replay of this session (same verdict, bit-identical trajectory); none when the
+  // clock never started (no tick to record: the session discarded the trace).
   const bool recorded = r.ticks > 0;
   const std::string trace = out_dir + "/trace.csv";
   std::vector<std::string> replay;
   if (recorded) {
-    pilot::WriteTraceFile(trace, simulation.recorded_trace(), simulation.recorded_fresh());
     replay = {"dlmsim", "run", path, "--pilot", trace};
     for (const std::string& kv : o.overrides) replay.insert(replay.end(), {"--set", kv});
     if (r.quit) {
@@ -110,7 +115,9 @@ int LiveCommand(const LiveOptions& o) {
               << r.realtime.worst_late_s * 1000.0 << " ms); " << r.stale_ticks << " of " << r.ticks
               << " link ticks had no fresh sample\n";
   }
-  return WriteRun(RunOutput{out_dir, &s, &simulation, &r.run, o.overrides, wall_start, o.quiet, Json{{"live", live}}});
+  RunOutput out{out_dir, &s, &simulation, &r.run, o.overrides, wall_start, o.quiet, Json{{"live", live}}};
+  out.streams = &simulation;
+  return WriteRun(out);
 }
 
 int ViewCommand(const ViewOptions& o) {

@@ -182,6 +182,7 @@ void StreamedFile::Discard() {
   }
   used_ = 0;
   if (!partial_.empty()) ::unlink(partial_.c_str());
+  partial_.clear();  // nothing left to commit
 }
 
 void EnsureWritableDir(const std::string& dir) {

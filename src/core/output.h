@@ -54,7 +54,8 @@ class StreamedFile {
   void Seal();
   // Seals (when still open) and renames into place.
   void Commit();
-  // Closes and removes the .partial file (a run that cannot keep its record).
+  // Closes and removes the .partial file (a run that cannot keep its record); a Commit after
+  // it does nothing.
   void Discard();
   const std::string& final_path() const { return final_; }
 

@@ -84,6 +84,10 @@ LiveSession::LiveSession(const scenario::Scenario& s, const sim::Paths& paths, c
   scenario_.video_rate_hz = std::max(scenario_.video_rate_hz, 60.0);
   sim::SimOptions options;
   options.record_trace = true;
+  if (config_.stream_outputs) {
+    options.out_dir = config_.out_dir;
+    options.trace_path = config_.out_dir + "/trace.csv";
+  }
   switch (kind_) {
     case HmiKind::kKeyboard:
       device_ = &keyboard_;
@@ -266,6 +270,7 @@ LiveResult LiveSession::Run() {
     const double t = sim_->time_s();
     sim_->Step();
     error = sim_->HealthError();
+    if (error.empty()) error = sim_->StopError();  // a streamed output that could not be written
     if (!error.empty()) break;
     if (udp_ && sim_->samples_sent() != sent) {
       sent = sim_->samples_sent();
@@ -281,9 +286,9 @@ LiveResult LiveSession::Run() {
   r.quit_by = quit_by_;
   r.run = sim_->Finish(error);
   r.realtime = pacer_.stats();
-  const auto& fresh = sim_->recorded_fresh();
-  r.ticks = static_cast<std::int64_t>(fresh.size());
-  r.stale_ticks = std::count(fresh.begin(), fresh.end(), 0);
+  r.ticks = sim_->recorded_ticks();
+  r.stale_ticks = sim_->recorded_stale_ticks();
+  if (r.ticks == 0) sim_->DiscardTrace();
   if (udp_) {
     udp_->Poll();  // what arrived during the last step is counted too
     r.udp_counters = udp_->counters();

@@ -34,6 +34,10 @@ struct LiveConfig {
   std::string hmi_model;            // the operator model the viewer's inset draws; empty: the build's
   std::ostream* notices = nullptr;  // one-line notices (the UDP address, waiting, a lost viewer)
   double viewer_ready_timeout_s = 60.0;
+  // Stream log.csv, states.bin and trace.csv into out_dir as the session goes (dlmsim live:
+  // memory stays flat however long a person drives; committed by WriteRun). Off: all three
+  // stay in memory (Simulation::recorded_trace()), for tests that look at them.
+  bool stream_outputs = false;
 };
 
 // InputError for anything but keyboard, gamepad and udp:[HOST:]PORT, and for keyboard with
@@ -79,6 +83,7 @@ class LiveSession {
   LiveResult Run();
 
   const sim::Simulation& simulation() const { return *sim_; }
+  sim::Simulation& mutable_simulation() { return *sim_; }
   HmiKind kind() const { return kind_; }
   // The bound port of a UDP session (0 otherwise).
   int udp_port() const { return udp_ ? udp_->port() : 0; }

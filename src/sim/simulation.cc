@@ -222,6 +222,8 @@ void Simulation::RecordTraceSample(const HmiSample& sample, bool fresh) {
   rec.time_s = plant_->time_s();  // the tick's time, also when nothing new went (a stale row)
   // The pitch stop is soft in MuJoCo: keep recorded angles within the HMI's range.
   rec.theta_h_rad = std::clamp(rec.theta_h_rad, -pilot::kTraceMaxThetaH, pilot::kTraceMaxThetaH);
+  ++recorded_ticks_;
+  if (!fresh) ++recorded_stale_ticks_;
   if (trace_file_.is_open()) {
     char row[pilot::kMaxTraceRowBytes];
     trace_file_.Write(row, static_cast<std::size_t>(pilot::FormatTraceRow(rec, fresh, row) - row));
@@ -259,6 +261,8 @@ void Simulation::CommitOutputs() {
   state_log_.Commit();
   trace_file_.Commit();
 }
+
+void Simulation::DiscardTrace() { trace_file_.Discard(); }
 
 void Simulation::DiscardOutputs() {
   log_.Discard();

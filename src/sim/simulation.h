@@ -88,6 +88,9 @@ class Simulation {
   void SealOutputs();
   void CommitOutputs();
   void DiscardOutputs();
+  // Removes the streamed trace only: a recording without a tick (a live session whose clock
+  // never started) is none, and a header alone would not read as a trace.
+  void DiscardTrace();
   // One 1 ms step of the whole loop (exposed for benchmarks, tests and the live loop).
   void Step();
   // A loop of its own (dlmsim live) steps, checks and finishes as Run does: why the state
@@ -119,6 +122,9 @@ class Simulation {
   const std::vector<HmiSample>& recorded_trace() const { return recorded_; }
   // Per recorded tick: 1 when a sample went over the link, 0 when the operator had none.
   const std::vector<std::uint8_t>& recorded_fresh() const { return recorded_fresh_; }
+  // Ticks recorded so far, and how many of them stale (fresh 0), in memory or streamed.
+  std::int64_t recorded_ticks() const { return recorded_ticks_; }
+  std::int64_t recorded_stale_ticks() const { return recorded_stale_ticks_; }
   // Operator samples sent over the link so far (the uplink's last seq).
   std::uint32_t samples_sent() const { return uplink_seq_; }
   // The operator arrives as HMI samples (a trace, or SimOptions::samples).
@@ -152,6 +158,8 @@ class Simulation {
   SimOptions options_;
   std::vector<HmiSample> recorded_;
   std::vector<std::uint8_t> recorded_fresh_;
+  std::int64_t recorded_ticks_ = 0;
+  std::int64_t recorded_stale_ticks_ = 0;
   StreamedFile trace_file_;               // the recorded trace, when streamed
   std::vector<pilot::Observation> seen_;  // world snapshots for the reaction delay
   long delay_steps_ = 0;

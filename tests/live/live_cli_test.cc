@@ -8,6 +8,7 @@
 
 #include <chrono>
 #include <cstdio>
+#include <filesystem>
 #include <regex>
 #include <sstream>
 #include <string>
@@ -94,6 +95,11 @@ TEST(LiveCliTest, TheExampleClientStreamsATraceAndTheReplayAgrees) {
   const std::string live_dir = dir / "live", replay_dir = dir / "replay";
   LiveProcess live(src + "/scenarios/dcm_push.yaml --headless --out " + Q(live_dir));
   ASSERT_GT(live.port(), 0);
+  // Waiting for the HMI, the session already streams its record (memory stays flat however
+  // long a person drives), under the temporary names until it ends.
+  for (const char* f : {"log.csv", "states.bin", "trace.csv"}) {
+    EXPECT_TRUE(std::filesystem::exists(live_dir + "/" + f + ".partial")) << f;
+  }
   ASSERT_EQ(Shell(src + "/tools/udp_hmi_client " + src + "/pilots/traces/dcm_push.csv --quiet --port " +
                   std::to_string(live.port()) + " > " + Q(dir / "client.txt")),
             0);
@@ -101,6 +107,9 @@ TEST(LiveCliTest, TheExampleClientStreamsATraceAndTheReplayAgrees) {
   ASSERT_NE(live_code, 2) << live.output();
   ASSERT_NE(live_code, 3) << live.output();
   const Json a = Json::parse(Slurp(live_dir + "/summary.json"));
+  for (const auto& e : std::filesystem::directory_iterator(live_dir)) {
+    EXPECT_NE(e.path().extension(), ".partial") << e.path() << " left behind";
+  }
   const Json& udp = a["live"]["udp"];
   EXPECT_EQ(a["live"]["end"], "duration");
   EXPECT_EQ(udp["datagrams"], 2000);
