@@ -31,17 +31,6 @@
 namespace dlmsim::app {
 namespace {
 
-// The operator file a scenario names, read as the run would read it: a pilot YAML or a trace
-// CSV ('neutral' needs none). InputError naming the file, line and key.
-void CheckOperatorFile(const scenario::Scenario& s) {
-  if (s.pilot.empty() || s.pilot == "neutral") return;
-  if (std::filesystem::path(s.pilot).extension() == ".csv") {
-    pilot::ReadTraceFile(s.pilot);
-  } else {
-    pilot::MakePilot(s.pilot, s.operator_settings, s.seed);
-  }
-}
-
 // The run directory's own copy of its inputs: scenario.resolved.yaml and the pilot file (or
 // trace) it names, as pilot.yaml (pilot.csv), so the directory repeats the run from anywhere.
 // Written under temporary names, each added to `files` as {final, temporary} as it is made:
@@ -374,7 +363,7 @@ int ValidateCommand(const std::vector<std::string>& files) {
           std::set<std::string> operators;
           for (const auto& r : plan.runs) {
             const scenario::Scenario s = scenario::LoadScenario(r.scenario_file, r.overrides);
-            if (operators.insert(s.pilot).second) CheckOperatorFile(s);
+            if (operators.insert(s.pilot).second) sim::CheckOperatorFile(s);
           }
           kind = "batch, " + std::to_string(plan.runs.size()) + " runs";
         } else {

@@ -41,11 +41,17 @@ void ReportLinkOverflow(const char* buffer, const hmi::Channel<T>& c, grading::G
 
 Paths DefaultPaths() { return Paths{ThisBuild().model_dir, ThisBuild().urdf_path}; }
 
-namespace {
+bool IsTraceFile(const std::string& pilot) {
+  return pilot.size() > 4 && pilot.compare(pilot.size() - 4, 4, ".csv") == 0;
+}
 
-bool IsTrace(const std::string& pilot) { return pilot.size() > 4 && pilot.compare(pilot.size() - 4, 4, ".csv") == 0; }
-
-}  // namespace
+void CheckOperatorFile(const scenario::Scenario& s) {
+  if (IsTraceFile(s.pilot)) {
+    pilot::ReadTraceFile(s.pilot);
+  } else {
+    pilot::MakePilot(s.pilot, s.operator_settings, s.seed);
+  }
+}
 
 Simulation::Simulation(const scenario::Scenario& s, const Paths& paths, const SimOptions& options)
     : scenario_(s),
@@ -54,10 +60,10 @@ Simulation::Simulation(const scenario::Scenario& s, const Paths& paths, const Si
       plant_(std::make_unique<plant::Plant>(plant::LoadModel(SceneFile(s, paths)), SceneFile(s, paths))),
       task_(s.task_settings->MakeTask(scenario::ContextOf(s))),
       link_(ToLinkSettings(s.link), s.seed, plant_->model()->opt.timestep),
-      scripted_(options.pilot || options.samples || IsTrace(s.pilot)
+      scripted_(options.pilot || options.samples || IsTraceFile(s.pilot)
                     ? nullptr
                     : pilot::MakePilot(s.pilot, s.operator_settings, s.seed)),
-      trace_(!options.pilot && !options.samples && IsTrace(s.pilot)
+      trace_(!options.pilot && !options.samples && IsTraceFile(s.pilot)
                  ? std::make_unique<pilot::TraceSource>(pilot::ReadTraceFile(s.pilot))
                  : nullptr),
       pilot_(options.pilot ? options.pilot : scripted_.get()),

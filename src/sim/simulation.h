@@ -39,6 +39,13 @@ struct Paths {
 // Default paths baked in at build time (the build tree's models/, the source URDF).
 Paths DefaultPaths();
 
+// How a run reads the scenario's `pilot`: a name ending in .csv is a recorded trace, anything
+// else a pilot (a YAML file, or 'neutral').
+bool IsTraceFile(const std::string& pilot);
+// Reads the scenario's operator as a run would, without simulating (dlmsim validate):
+// InputError naming the file, line and key.
+void CheckOperatorFile(const scenario::Scenario& s);
+
 struct RunResult {
   grading::GradeReport report;
   grading::Verdict verdict;
