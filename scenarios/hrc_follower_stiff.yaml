@@ -37,9 +37,11 @@ grading:
   interaction_peak_n: 15
   interaction_rms_n: 6
   follow_corr: 0.9
+# Measured: besides the force and the lean, the grips' forces no longer oppose while the bar
+# turns (r = +0.46; −0.92 in D/D): the stiff arms do not give, Fig. 6B's contrast.
 expect:
   verdict: fail
-  failing: [interaction_force_peak, interaction_force_rms, robot_upright]
+  failing: [interaction_force_peak, interaction_force_rms, robot_upright, grip_forces_opposed_rotating]
 # A compliant heading (PD_yaw 6 rad/s): the bar turns the robot with it. The default 25 rad/s
 # is for pushing, where the box must not drag the heading round.
 controller:

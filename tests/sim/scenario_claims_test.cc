@@ -82,6 +82,10 @@ TEST(CarryTest, FollowerInDDFollowsTheCollaboratorWithLittleForce) {
   EXPECT_LE(Metric(r, "interaction_force_rms_n"), 6.0);
   EXPECT_GT(Metric(r, "mode_share_s_D"), 0.5);  // after the latch, π_s(D) and π_A(D)
   EXPECT_GT(Metric(r, "mode_share_a_D"), 0.5);
+  // Fig. 6B: the grips' forces (x, torso frame) oppose while the bar turns, go together while
+  // it moves along its axis.
+  EXPECT_LE(Crit(r, "grip_forces_opposed_rotating").value, -0.7);
+  EXPECT_GE(Crit(r, "grip_forces_synchronized_translating").value, 0.7);
 }
 
 TEST(CarryTest, StiffFollowerPushesAndPullsAtLeastTwiceAsHard) {
@@ -92,6 +96,8 @@ TEST(CarryTest, StiffFollowerPushesAndPullsAtLeastTwiceAsHard) {
   EXPECT_TRUE(pp.verdict.expectation_met) << pp.verdict.reason;
   EXPECT_EQ(pp.verdict.verdict, "pass");
   EXPECT_FALSE(Crit(pp, "interaction_force_peak").pass);
+  // Stiff, the arms do not give as the bar turns: the grips' forces are not opposed.
+  EXPECT_GT(Crit(pp, "grip_forces_opposed_rotating").value, 0.0);
   EXPECT_EQ(Metric(pp, "mode_share_s_D"), 0.0);  // P/P throughout
   EXPECT_EQ(Metric(pp, "mode_share_a_D"), 0.0);
   const double peak_dd = Metric(dd, "interaction_force_peak_n"), peak_pp = Metric(pp, "interaction_force_peak_n");

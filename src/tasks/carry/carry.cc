@@ -27,6 +27,8 @@ void FollowerSettings::Declare(Schema* k) {
   world.Declare(k);
   interaction.Declare(k);
   k->Number("grading.follow_corr", &follow_corr, -1.0, 1.0);
+  k->Number("grading.rotate_force_corr_max", &rotate_force_corr_max, -1.0, 1.0);
+  k->Number("grading.translate_force_corr_min", &translate_force_corr_min, -1.0, 1.0);
 }
 
 void LeaderSettings::Declare(Schema* k) {
@@ -49,6 +51,8 @@ CarryTask::CarryTask(const FollowerSettings& s, const TaskContext& c)
       interaction_(s.interaction),
       leader_(false),
       follow_corr_(s.follow_corr),
+      rotate_force_corr_max_(s.rotate_force_corr_max),
+      translate_force_corr_min_(s.translate_force_corr_min),
       common_(c.common),
       source_(c.scenario_file.empty() ? std::string("scenario") : c.scenario_file) {}
 
@@ -100,6 +104,21 @@ void CarryTask::OnLatch(const grading::StepView& v) {
   centre_[0] = c[0] - side * arc_radius_m_ * axis_[1];
   centre_[1] = c[1] + side * arc_radius_m_ * axis_[0];
   psi0_ = last_psi_ = std::atan2(c[1] - centre_[1], c[0] - centre_[0]);
+}
+
+void CarryTask::GripForcesX(const grading::StepView& v, double out_n[2]) const {
+  // A connect constraint's three rows hold its force in world axes, on body1 (the hand: see
+  // models/scene_carry.xml), the bar getting the opposite.
+  const mjtNum* torso = v.d->xmat + 9 * v.robot->torso_body;
+  for (int a = 0; a < 2; ++a) {
+    out_n[a] = 0.0;
+    for (int i = 0; i + 2 < v.d->nefc; ++i) {
+      if (v.d->efc_type[i] != mjCNSTR_EQUALITY || v.d->efc_id[i] != v.scene->latch_eq[a]) continue;
+      const mjtNum* f = v.d->efc_force + i;
+      out_n[a] = torso[0] * f[0] + torso[3] * f[1] + torso[6] * f[2];  // x of Rᵀ f
+      break;
+    }
+  }
 }
 
 void CarryTask::Observe(const grading::StepView& v) {
@@ -154,6 +173,22 @@ void CarryTask::Observe(const grading::StepView& v) {
   follow_.Add(a, b);
   max_hand_travel_m_ = std::max(max_hand_travel_m_, std::abs(a));
   max_base_travel_m_ = std::max(max_base_travel_m_, std::abs(b));
+
+  // Fig. 6B: the two grips' forces in the collaborator's windows (its scripted phases).
+  const LeadPhase phase = collaborator_->Phase(v.d->time);
+  if (phase == LeadPhase::kTranslate || phase == LeadPhase::kRotate) {
+    double fx[2];
+    GripForcesX(v, fx);
+    (phase == LeadPhase::kRotate ? rotate_forces_ : translate_forces_).Add(fx[0], fx[1]);
+  }
+  if (phase == LeadPhase::kRotate && !rotation_started_) {
+    rotation_started_ = true;
+    rot_base0_[0] = p.x_m;
+    rot_base0_[1] = p.y_m;
+  }
+  if (rotation_started_ && phase != LeadPhase::kNone) {
+    rotate_base_travel_ = std::max(rotate_base_travel_, std::hypot(p.x_m - rot_base0_[0], p.y_m - rot_base0_[1]));
+  }
 
   const mjtNum* c = v.d->site_xpos + 3 * w.bar_centre_site;
   const double psi = std::atan2(c[1] - centre_[1], c[0] - centre_[0]);
@@ -241,6 +276,34 @@ void CarryTask::Finish(const control::RobotController& /*ctrl*/, grading::GradeR
       bf.reason = buf;
     }
     r->criteria.push_back(bf);
+
+    const double rot_r = rotate_forces_.R(), trans_r = translate_forces_.R();
+    Criterion ro{"grip_forces_opposed_rotating",
+                 rotate_forces_.count() > 1 && rot_r <= rotate_force_corr_max_,
+                 rot_r,
+                 rotate_force_corr_max_,
+                 "r (force x)",
+                 "",
+                 "correlation of the two grips' forces (x, torso frame) while the collaborator rotates the bar; "
+                 "opposed in Fig. 6B"};
+    if (!ro.pass) {
+      std::snprintf(buf, sizeof(buf), "the grips' forces while the bar rotated correlate at r = %.3f", rot_r);
+      ro.reason = rotate_forces_.count() > 1 ? buf : "the collaborator never rotated the bar";
+    }
+    r->criteria.push_back(ro);
+    Criterion ts{"grip_forces_synchronized_translating",
+                 translate_forces_.count() > 1 && trans_r >= translate_force_corr_min_,
+                 trans_r,
+                 translate_force_corr_min_,
+                 "r (force x)",
+                 "",
+                 "correlation of the two grips' forces (x, torso frame) while the collaborator moves the bar along "
+                 "its axis; synchronized in Fig. 6B"};
+    if (!ts.pass) {
+      std::snprintf(buf, sizeof(buf), "the grips' forces while the bar translated correlate at r = %.3f", trans_r);
+      ts.reason = translate_forces_.count() > 1 ? buf : "the collaborator never moved the bar along its axis";
+    }
+    r->criteria.push_back(ts);
   } else {
     Criterion pe{"bar_path_error_rms",
                  path_n_ > 0 && path_rms <= path_rms_m_,
@@ -278,6 +341,11 @@ void CarryTask::Finish(const control::RobotController& /*ctrl*/, grading::GradeR
   r->metrics.emplace_back("follow_correlation", corr);
   r->metrics.emplace_back("collaborator_travel_m", max_hand_travel_m_);
   r->metrics.emplace_back("base_travel_m", max_base_travel_m_);
+  if (!leader_) {  // the collaborator's scripted windows exist only when it leads
+    r->metrics.emplace_back("grip_force_corr_rotating", rotate_forces_.R());
+    r->metrics.emplace_back("grip_force_corr_translating", translate_forces_.R());
+    r->metrics.emplace_back("base_travel_rotating_m", rotate_base_travel_);
+  }
   r->metrics.emplace_back("arc_swept_deg", swept_deg);
   r->metrics.emplace_back("bar_path_error_rms_m", path_rms);
   r->metrics.emplace_back("bar_path_error_max_m", path_max_m_);

@@ -28,6 +28,11 @@ struct FollowerSettings {
   CarryWorldSettings world;
   InteractionLimits interaction;
   double follow_corr = 0.9;  // robot base vs collaborator hand displacement correlation
+  // Fig. 6B, from the true forces at the two grips (x in the torso frame): opposed while the
+  // bar rotates, synchronized while it translates. (That the base stays still while the bar
+  // rotates is measured, base_travel_rotating_m, not yet graded: docs/carry_notes.md.)
+  double rotate_force_corr_max = -0.7;
+  double translate_force_corr_min = 0.7;
   void Declare(Schema* k);
 };
 
@@ -59,11 +64,14 @@ class CarryTask final : public Task {
 
  private:
   void OnLatch(const grading::StepView& v);
+  // The x components, in the torso frame, of the latches' true forces on the robot's hands.
+  void GripForcesX(const grading::StepView& v, double out_n[2]) const;
 
   CarryWorldSettings world_;
   InteractionLimits interaction_;
   bool leader_ = false;
   double follow_corr_ = 0.9, arc_radius_m_ = 1.5, arc_deg_ = 60.0, path_rms_m_ = 0.15;
+  double rotate_force_corr_max_ = -0.7, translate_force_corr_min_ = 0.7;
   grading::CommonGrading common_;
   std::string source_;
   std::optional<Collaborator> collaborator_;  // built in Reset
@@ -80,6 +88,11 @@ class CarryTask final : public Task {
   double axis_[2] = {1.0, 0.0}, hand0_[2] = {0.0, 0.0}, base0_[2] = {0.0, 0.0};
   grading::Correlation follow_;
   double max_hand_travel_m_ = 0.0, max_base_travel_m_ = 0.0;
+  // Fig. 6B: the grip forces' correlation in the collaborator's translate and rotate windows,
+  // and the base's largest distance from where it stood when the first rotation began.
+  grading::Correlation rotate_forces_, translate_forces_;
+  bool rotation_started_ = false;
+  double rot_base0_[2] = {0.0, 0.0}, rotate_base_travel_ = 0.0;
   // Leader: the intended arc of the bar's centre, fixed at the latch.
   double centre_[2] = {0.0, 0.0}, psi0_ = 0.0, last_psi_ = 0.0, swept_rad_ = 0.0, max_swept_rad_ = 0.0;
   long path_n_ = 0;

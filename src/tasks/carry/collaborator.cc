@@ -20,6 +20,22 @@ double MinJerk(double s) {
 
 double Dist3(const mjtNum* a, const mjtNum* b) { return std::hypot(a[0] - b[0], a[1] - b[1], a[2] - b[2]); }
 
+// The lead trajectory's timetable, from its start (tau = 0): forward [0, mv], pause, back
+// [back, back + mv], pause, then +angle [r1, r1 + rs], pause, −angle [r2, r2 + 2 rs] (through
+// 0 to −angle), pause, back to 0 [r3, r3 + rs].
+struct LeadTimes {
+  double mv, ps, rs, back, r1, r2, r3, end;
+  explicit LeadTimes(const CollaboratorSettings& c)
+      : mv(c.move_s),
+        ps(c.pause_s),
+        rs(c.rotate_s),
+        back(mv + ps),
+        r1(2.0 * (mv + ps)),
+        r2(r1 + rs + ps),
+        r3(r2 + 2.0 * rs + ps),
+        end(r3 + rs) {}
+};
+
 }  // namespace
 
 void CarryWorldSettings::Declare(Schema* k) {
@@ -164,14 +180,13 @@ void Collaborator::MoveHand(mjData* d, double t_s, double dt_s) {
     if (!trajectory_started_) StartTrajectory(d);
     // Forward, pause, back, pause, then +angle, pause, −angle, pause, back to 0.
     const double tau = t_s - latch_time_s_ - c_.wait_s;
-    const double mv = c_.move_s, ps = c_.pause_s, rs = c_.rotate_s;
-    const double back_start = mv + ps, rot_start = 2.0 * (mv + ps);
-    double along = c_.forward_m * (MinJerk(tau / mv) - MinJerk((tau - back_start) / mv));
+    const LeadTimes lt(c_);
+    const double mv = lt.mv, rs = lt.rs;
+    double along = c_.forward_m * (MinJerk(tau / mv) - MinJerk((tau - lt.back) / mv));
     const double th = c_.rotate_deg * kDeg;
-    const double r1 = rot_start, r2 = r1 + rs + ps, r3 = r2 + 2.0 * rs + ps;
     const double beta =
-        th * (MinJerk((tau - r1) / rs) - 2.0 * MinJerk((tau - r2) / (2.0 * rs)) + MinJerk((tau - r3) / rs));
-    if (tau >= rot_start && !pivot_set_) {
+        th * (MinJerk((tau - lt.r1) / rs) - 2.0 * MinJerk((tau - lt.r2) / (2.0 * rs)) + MinJerk((tau - lt.r3) / rs));
+    if (tau >= lt.r1 && !pivot_set_) {
       // The bar turns about the robot's grip as it is when the turning starts.
       pivot_set_ = true;
       const mjtNum* a = d->site_xpos + 3 * w_.bar_handle_site[0];
@@ -200,6 +215,17 @@ void Collaborator::MoveHand(mjData* d, double t_s, double dt_s) {
   q[3] = std::sin(0.5 * hand_yaw_rad_);
   for (int i = 0; i < 3; ++i) hand_vel_[i] = (h[i] - prev[i]) / dt_s;
   hand_yaw_rate_ = (hand_yaw_rad_ - prev_yaw) / dt_s;
+}
+
+LeadPhase Collaborator::Phase(double t_s) const {
+  if (follow_ || latch_time_s_ < 0.0) return LeadPhase::kNone;
+  const double tau = t_s - latch_time_s_ - c_.wait_s;
+  const LeadTimes lt(c_);
+  if (tau < 0.0 || tau >= lt.end) return LeadPhase::kNone;
+  const auto within = [tau](double from, double length) { return tau >= from && tau < from + length; };
+  if (within(0.0, lt.mv) || within(lt.back, lt.mv)) return LeadPhase::kTranslate;
+  if (within(lt.r1, lt.rs) || within(lt.r2, 2.0 * lt.rs) || within(lt.r3, lt.rs)) return LeadPhase::kRotate;
+  return LeadPhase::kPause;
 }
 
 void Collaborator::Step(mjModel* m, mjData* d, double dt_s) {

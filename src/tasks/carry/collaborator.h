@@ -66,6 +66,11 @@ struct CarryWorldSettings {
 void EditBarModel(const BarSettings& bar, mjModel* m, const world::SceneIndex& w);
 void PlaceBar(const BarSettings& bar, const mjModel* m, mjData* d, const world::SceneIndex& w);
 
+// What the lead trajectory is doing (the windows of Fig. 6B's claims): moving the bar along
+// its axis (forward or back), turning it about the robot's grip, pausing between moves; kNone
+// before it starts (not latched, or waiting), after it ends, and in mode "follow".
+enum class LeadPhase { kNone, kTranslate, kRotate, kPause };
+
 class Collaborator {
  public:
   // `w` must hold a bar (a carry scene, after its set-up).
@@ -74,6 +79,10 @@ class Collaborator {
 
   // Before mj_step: latch check, collaborator hand, interaction wrench.
   void Step(mjModel* m, mjData* d, double dt_s);
+
+  // The lead trajectory's phase at time t_s (by the clock the trajectory runs on: from the
+  // latch, after wait_s).
+  LeadPhase Phase(double t_s) const;
 
   bool latched() const { return latched_; }
   double latch_time_s() const { return latch_time_s_; }

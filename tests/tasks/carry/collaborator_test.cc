@@ -82,5 +82,61 @@ TEST(CollaboratorTest, LatchClosesOnlyWithinCaptureDistance) {
   EXPECT_FALSE(carry.latched());
 }
 
+// The lead trajectory's phases label what the hand does (the grader's windows for Fig. 6B):
+// in kTranslate it moves without turning, in kRotate it turns, in kPause it holds still; kNone
+// before the latch, while waiting and after the last turn, and always in mode "follow".
+TEST(CollaboratorTest, LeadPhasesLabelWhatTheHandDoes) {
+  const scenario::Scenario s = scenario::LoadScenario(
+      "", {"world.scene=carry", "task=hrc_follower", "world.collaborator.move_s=2", "world.collaborator.pause_s=0.5",
+           "world.collaborator.rotate_s=1", "world.collaborator.wait_s=0.5"});
+  const FollowerSettings& f = *scenario::TaskValues<FollowerSettings>(s);
+  plant::Plant plant(plant::LoadModel(dlmsim::testing::ModelDir() + "/scene_carry.xml"), "scene_carry.xml");
+  const world::SceneIndex w = SetUpCarryScene(s, &plant);
+  mjModel* m = plant.mutable_model();
+  mjData* d = plant.mutable_data();
+  Collaborator carry(m, f.world.bar, f.world.collaborator, w, plant.index());
+  EXPECT_EQ(carry.Phase(0.0), LeadPhase::kNone) << "not latched";
+  PutHandlesBesideHands(m, d, w, plant.index(), 0.0);
+  carry.Step(m, d, 0.001);
+  ASSERT_TRUE(carry.latched());
+  // Timetable: forward 0.5–2.5 s, pause, back 3–5, pause, +30° 5.5–6.5, pause, −30° 7–9, pause,
+  // back to 0 9.5–10.5 (from the latch at t = 0).
+  const double dt = 0.001;
+  int moved[4] = {0, 0, 0, 0}, turned[4] = {0, 0, 0, 0}, samples[4] = {0, 0, 0, 0};
+  const mjtNum* h = d->mocap_pos + 3 * w.collaborator_mocap;
+  const mjtNum* q = d->mocap_quat + 4 * w.collaborator_mocap;
+  double last[3] = {h[0], h[1], q[3]};
+  for (double t = dt; t < 11.5; t += dt) {
+    d->time = t;
+    carry.Step(m, d, dt);
+    ASSERT_TRUE(carry.latched());
+    const auto p = static_cast<int>(carry.Phase(t - 0.5 * dt));  // what the hand did over (t - dt, t]
+    ++samples[p];
+    if (std::hypot(h[0] - last[0], h[1] - last[1]) > 1e-12) ++moved[p];
+    if (std::abs(q[3] - last[2]) > 1e-12) ++turned[p];
+    last[0] = h[0];
+    last[1] = h[1];
+    last[2] = q[3];
+  }
+  const auto kT = static_cast<int>(LeadPhase::kTranslate), kR = static_cast<int>(LeadPhase::kRotate),
+             kP = static_cast<int>(LeadPhase::kPause), kN = static_cast<int>(LeadPhase::kNone);
+  EXPECT_NEAR(samples[kT], 4000, 2);  // two moves of 2 s
+  EXPECT_NEAR(samples[kR], 4000, 2);  // 1 + 2 + 1 s of turning
+  EXPECT_NEAR(samples[kP], 2000, 2);  // four pauses of 0.5 s
+  EXPECT_GT(moved[kT], samples[kT] * 9 / 10) << "the hand moves while translating";
+  EXPECT_EQ(turned[kT], 0) << "and does not turn";
+  EXPECT_GT(turned[kR], samples[kR] * 9 / 10) << "the hand turns while rotating";
+  EXPECT_EQ(moved[kP] + turned[kP], 0) << "pauses hold still";
+  EXPECT_EQ(moved[kN] + turned[kN], 0) << "waiting and after the end, nothing moves";
+
+  const scenario::Scenario follow = scenario::LoadScenario(
+      "", {"world.scene=carry", "task=hrc_follower", "world.collaborator.mode=follow", "world.collaborator.wait_s=0"});
+  const FollowerSettings& ff = *scenario::TaskValues<FollowerSettings>(follow);
+  Collaborator follower(m, ff.world.bar, ff.world.collaborator, w, plant.index());
+  follower.Step(m, d, dt);
+  ASSERT_TRUE(follower.latched());
+  EXPECT_EQ(follower.Phase(d->time + 1.0), LeadPhase::kNone) << "a collaborator that follows has no script";
+}
+
 }  // namespace
 }  // namespace dlmsim::tasks::carry
