@@ -1,8 +1,14 @@
 # Collaborative carry, follower role (paper §V-B, Fig. 6A/B): approach the bar and latch on
 # in P/P (velocity mode, joint-space arms: precise, nothing to regulate), then switch to
-# π_s(D) and π_A(D) and let the collaborator lead: the operator stands and yields to the
-# haptic force, so the robot goes where the bar is pulled and the arms' impedance gives when
-# the bar is turned.
+# π_s(D) and π_A(D) and let the collaborator lead: the base and the arms' impedance are
+# compliant, so the robot goes where the bar is pulled and the arms give when it is turned.
+# The operator stands its ground against the felt force rather than giving way to it: with
+# Eq. 4's ξ term alone (the paper's setting) that force is the robot's DCM running ahead of
+# the operator's, not the bar's pull, and an operator who gives way to it leans after the
+# robot's own lean — when the collaborator turns back, the robot runs into them and falls
+# (docs/carry_notes.md). Holding against it (yield_rad_per_n < 0: a lean back of 4 mrad per
+# newton felt, after the reaction delay) anchors the operator. Measured: the scenario passes
+# from −0.002 to −0.005 rad/N. For Eq. 4 with its contact term on, see hrc_follower_contact.
 name: hrc_follower
 settings: {reaction_delay_s: 0.15, balance: {pitch_zeta: 2.0}}
 phases:
@@ -13,4 +19,4 @@ phases:
   - name: follow
     behaviour: follow_bar
     modes: {s: D, a: D}
-    params: {yield_rad_per_n: 0.0}
+    params: {yield_rad_per_n: -0.004}

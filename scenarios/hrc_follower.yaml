@@ -27,9 +27,8 @@ world:
     wait_s: 1.5
 feedback:
   moment_gain: 0.0  # the pilots preferred no moment feedback in the HRC trials (§V-C)
-  # Eq. 4's contact term: the operator feels the bar's pull on the hands (γ_H/γ_R F_xR^ext),
-  # not only the robot's lean against it, so yielding to the feedback goes with the pull.
-  force_contact_term: true
+  # Eq. 4 with its ξ term alone, as in the paper's carry (force_contact_term is off by
+  # default); hrc_follower_contact is the same run with the contact term on.
 grading:
   latch_by_s: 10
   interaction_peak_n: 15

@@ -2,7 +2,9 @@
 # and bar as hrc_follower, but the pilot keeps velocity mode and joint-space arms and follows
 # by eye. Its estimate of where the robot should be lags the collaborator, and the stiff base
 # and arms turn every such error into push and pull on the collaborator's hand — and, holding
-# against it, the robot leans further than the upright limit (the paper's "lean too far").
+# against it, the robot leans further than the upright limit (the paper's "lean too far"):
+# with Eq. 4's ξ term alone, as hrc_follower has it, the robot falls as the bar turns back
+# (t = 32.3 s, the collaborator's hand at 98 N; with the contact term on it leans to 0.39 rad).
 # An ablation: it passes when exactly these criteria fail.
 name: hrc_follower_stiff
 description: The follower in P/P (Fig. 6C); the collaborator is pushed and pulled much harder than in D/D.
@@ -29,16 +31,14 @@ world:
     wait_s: 1.5
 feedback:
   moment_gain: 0.0  # the pilots preferred no moment feedback in the HRC trials (§V-C)
-  # Eq. 4's contact term: the operator feels the bar's pull on the hands (γ_H/γ_R F_xR^ext),
-  # not only the robot's lean against it, so yielding to the feedback goes with the pull.
-  force_contact_term: true
+  # Eq. 4's ξ term alone, as hrc_follower, so that the two differ only in the mappings.
 grading:
   latch_by_s: 10
   interaction_peak_n: 15
   interaction_rms_n: 6
   follow_corr: 0.9
-# Measured: besides the force and the lean, the grips' forces no longer oppose while the bar
-# turns (r = +0.46; −0.92 in D/D): the stiff arms do not give, Fig. 6B's contrast.
+# Measured: besides the force and the fall, the grips' forces do not oppose while the bar
+# turns (r = +0.70; −0.93 in D/D): the stiff arms do not give, Fig. 6B's contrast.
 expect:
   verdict: fail
   failing: [interaction_force_peak, interaction_force_rms, robot_upright, grip_forces_opposed_rotating]

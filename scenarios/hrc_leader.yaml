@@ -24,7 +24,6 @@ world:
     rot_admittance_nm_s_rad: 3
 feedback:
   moment_gain: 0.0
-  force_contact_term: true
 grading:
   latch_by_s: 10
   interaction_peak_n: 15

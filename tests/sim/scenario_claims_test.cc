@@ -88,6 +88,17 @@ TEST(CarryTest, FollowerInDDFollowsTheCollaboratorWithLittleForce) {
   EXPECT_GE(Crit(r, "grip_forces_synchronized_translating").value, 0.7);
 }
 
+// The declared variant with Eq. 4's contact term on (the shipped follower has the paper's ξ
+// term alone): its operator gives way to the felt pull, and it follows as well.
+TEST(CarryTest, FollowerWithTheContactTermFollowsToo) {
+  const RunResult r = RunScenario("hrc_follower_contact");
+  ASSERT_FALSE(r.error) << r.error_reason;
+  EXPECT_EQ(r.verdict.verdict, "pass") << r.verdict.reason;
+  EXPECT_GE(Crit(r, "base_follows").value, 0.9);
+  EXPECT_LE(Metric(r, "interaction_force_peak_n"), 15.0);
+  EXPECT_LE(Crit(r, "grip_forces_opposed_rotating").value, -0.7);
+}
+
 TEST(CarryTest, StiffFollowerPushesAndPullsAtLeastTwiceAsHard) {
   const RunResult dd = RunScenario("hrc_follower");
   const RunResult pp = RunScenario("hrc_follower_stiff");
