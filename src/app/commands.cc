@@ -78,13 +78,17 @@ void PrintTable(const std::string& name, const sim::RunResult& r, const std::str
   os << "scenario " << name << "  (" << r.sim_time_s << " s simulated";
   if (r.end_reason == "settled") os << ", then settled: " << r.settled_reason;
   os << ")\n";
-  char line[256];
-  std::snprintf(line, sizeof(line), "  %-22s %-6s %12s %12s  %-18s %s\n", "criterion", "result", "value", "limit",
-                "unit", "what the value measures");
+  // The name column is as wide as the longest criterion's name (at least 22), so the columns
+  // after it line up.
+  int name_w = 22;
+  for (const auto& c : r.report.criteria) name_w = std::max(name_w, static_cast<int>(c.name.size()));
+  char line[512];
+  std::snprintf(line, sizeof(line), "  %-*s %-6s %12s %12s  %-18s %s\n", name_w, "criterion", "result", "value",
+                "limit", "unit", "what the value measures");
   os << line;
   for (const auto& c : r.report.criteria) {
-    std::snprintf(line, sizeof(line), "  %-22s %-6s %12.4g %12.4g  %-18s ", c.name.c_str(), c.pass ? "PASS" : "FAIL",
-                  c.value, c.limit, c.unit.c_str());
+    std::snprintf(line, sizeof(line), "  %-*s %-6s %12.4g %12.4g  %-18s ", name_w, c.name.c_str(),
+                  c.pass ? "PASS" : "FAIL", c.value, c.limit, c.unit.c_str());
     os << line << c.description << "\n";
   }
   std::string verdict = r.error ? "error" : r.verdict.verdict;

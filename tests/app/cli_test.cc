@@ -566,6 +566,32 @@ TEST_F(CliTest, ShortRunWritesSummaryAndLog) {
   EXPECT_NEAR(std::stod(last.substr(0, last.find(','))), 2.0, 0.05) << last;
 }
 
+// The verdict table's columns line up whatever the criteria's names: the carry follower's
+// are longer than 22 characters (grip_forces_synchronized_translating).
+TEST_F(CliTest, TheVerdictTablesColumnsLineUp) {
+  const Outcome r =
+      Run({"run", "scenarios/hrc_follower.yaml", "--set", "duration_s=12", "--out", dir_ + "/run"}, kSourceDir);
+  ASSERT_TRUE(r.code == 0 || r.code == 1) << r.err;
+  std::istringstream lines(r.out);
+  std::string line;
+  std::size_t result_col = std::string::npos;
+  int rows = 0;
+  bool long_name = false;
+  while (std::getline(lines, line)) {
+    if (line.rfind("  criterion ", 0) == 0) {
+      result_col = line.find(" result ") + 1;
+      continue;
+    }
+    const std::size_t pass = line.find(" PASS "), fail = line.find(" FAIL ");
+    if (result_col == std::string::npos || (pass == std::string::npos && fail == std::string::npos)) continue;
+    ++rows;
+    long_name = long_name || line.find("grip_forces_synchronized_translating") != std::string::npos;
+    EXPECT_EQ(std::min(pass, fail) + 1, result_col) << line;
+  }
+  EXPECT_GE(rows, 5) << r.out;
+  EXPECT_TRUE(long_name) << r.out;
+}
+
 TEST_F(CliTest, QuietRunPrintsNothing) {
   std::vector<std::string> args = {"run", kShipped, "--quiet", "--out", dir_ + "/run"};
   args.insert(args.end(), kShortRun.begin(), kShortRun.end());
