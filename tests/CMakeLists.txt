@@ -141,6 +141,7 @@ dlmsim_test(impedance_test SOURCES control/impedance_test.cc LIBS dlmsim_control
 dlmsim_test(arm_blend_test SOURCES control/arm_blend_test.cc LIBS dlmsim_control)
 dlmsim_test(contact_state_test SOURCES control/contact_state_test.cc LIBS dlmsim_control)
 dlmsim_test(wrench_estimator_test SOURCES control/wrench_estimator_test.cc LIBS dlmsim_control)
+dlmsim_test(feedback_test SOURCES control/feedback_test.cc LIBS dlmsim_control)
 dlmsim_test(arm_manipulation_test SOURCES control/arm_manipulation_test.cc LIBS dlmsim_control)
 dlmsim_test(arm_physics_test SOURCES control/arm_physics_test.cc LIBS dlmsim_control dlmsim_plant)
 dlmsim_test(trace_test SOURCES pilot/trace_test.cc LIBS dlmsim_pilot)

@@ -8,9 +8,11 @@ namespace dlmsim::control {
 struct FeedbackParams {
   double gamma_h_n = 85.0 * 9.81;  // γ_H = m_H g
   double gamma_r_n = 12.6 * 9.81;  // γ_R = m_R g
-  double force_gain = 1.0;         // scales the DCM term (0 turns the force off)
-  bool contact_term = false;       // the (γ_H/γ_R) F_xR^ext term; the paper set it to 0
-  double force_limit_n = 400.0;    // HMI hard limits
+  // Scales the DCM term (0 turns the force off). Negative flips its sign: §V-C's text writes
+  // the carry's force as (γ_H/γ_R)(ξ_H − ξ_R), the opposite of Eq. 4 (docs/carry_notes.md).
+  double force_gain = 1.0;
+  bool contact_term = false;     // the (γ_H/γ_R) F_xR^ext term; the paper set it to 0
+  double force_limit_n = 400.0;  // HMI hard limits
   double moment_limit_nm = 20.0;
 };
 
