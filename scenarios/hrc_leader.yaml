@@ -1,10 +1,13 @@
 # Collaborative carry, the robot as leader (paper §V-B, Fig. 6D): the pilot latches onto the
 # bar in P/P and leads the collaborator along an arc of radius 1.5 m for more than 60°,
-# staying in P/P; the collaborator follows by admittance (their hand goes with the force it
-# feels). The bar's centre must stay on the intended arc and the collaborator must not be
-# shoved.
+# mostly in P/P; the collaborator follows by admittance (their hand goes with the force it
+# feels), except for 4 s, 8 s after the latch, when they resist (dig in: 20× the
+# admittance). The pilot sees the robot lean into the bar and feels the push, resets in
+# π_s(D) and leads on (§V-B: "if they noticed ... the human collaborator was resisting
+# motion"). The bar's centre must stay on the intended arc and the collaborator must not be
+# shoved, nor pushed through while resisting.
 name: hrc_leader
-description: Lead the collaborator along a 1.5 m arc in P/P; the bar's centre stays on the arc.
+description: Lead the collaborator along a 1.5 m arc, mostly in P/P, resetting in D when they resist.
 task: hrc_leader
 duration_s: 28
 seed: 7
@@ -22,12 +25,18 @@ world:
     mode: follow
     admittance_n_s_m: 25
     rot_admittance_nm_s_rad: 3
+    resist_at_s: 8
+    resist_s: 4
+    resist_admittance_n_s_m: 500
 feedback:
   moment_gain: 0.0
 grading:
   latch_by_s: 10
   interaction_peak_n: 15
   interaction_rms_n: 6
+  lead_p_share: 0.8
+  resets_min: 1
+  resisted_peak_n: 30
   arc_radius_m: 1.5
   arc_deg: 60
   path_rms_m: 0.15

@@ -173,16 +173,18 @@ void LeadArc::Declare(Schema* k, LeadArc* b) {
 
 void LeadArc::Start(const Observation& o) {
   last_t_ = o.time_s;
+  heading_cmd_rad_ = o.robot.yaw_rad;
+  yaw_integral_ = o.self.phi_h_rad;
+  bias_rad_ = 0.0;       // a lean held against the push is relearnt from here
+  if (started_) return;  // back after a reset: the same arc, the sweep, arms and bar turn go on
+  started_ = true;
   side_ = angle_deg_ >= 0.0 ? 1.0 : -1.0;
   const double ax = std::cos(o.bar_yaw_rad), ay = std::sin(o.bar_yaw_rad);
   centre_[0] = o.bar_centre_m[0] - side_ * radius_m_ * ay;
   centre_[1] = o.bar_centre_m[1] + side_ * radius_m_ * ax;
   last_psi_ = std::atan2(o.bar_centre_m[1] - centre_[1], o.bar_centre_m[0] - centre_[0]);
   swept_rad_ = 0.0;
-  heading_cmd_rad_ = o.robot.yaw_rad;
-  yaw_integral_ = o.self.phi_h_rad;
   bar_turn_rad_ = 0.0;
-  bias_rad_ = 0.0;
   first_ = true;
 }
 

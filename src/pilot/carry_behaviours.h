@@ -68,7 +68,9 @@ class FollowBar final : public Behaviour {
 // is steered along a circle of radius_m through where it started, tangent to the bar, for
 // angle_deg (left for > 0). The robot drives its speed and heading so that the bar's centre
 // (a point ahead of the base) moves along the arc; the hands turn the bar onto the arc's
-// tangent, one pulled back and the other pushed forward.
+// tangent, one pulled back and the other pushed forward. Started again (a phase that comes
+// back to it, after a reset in π_s(D)), it goes on along the same arc: the sweep so far, the
+// hands and the bar's turn are kept; the speed ramps up again from the restart.
 class LeadArc final : public Behaviour {
  public:
   static void Declare(Schema* k, LeadArc* b);
@@ -83,7 +85,7 @@ class LeadArc final : public Behaviour {
   CarryArms arms_;
   double centre_[2] = {0.0, 0.0}, side_ = 1.0, last_psi_ = 0.0, swept_rad_ = 0.0;
   double heading_cmd_rad_ = 0.0, yaw_integral_ = 0.0, bar_turn_rad_ = 0.0, last_t_ = 0.0;
-  bool first_ = true;
+  bool first_ = true, started_ = false;
 };
 
 }  // namespace dlmsim::pilot

@@ -26,6 +26,9 @@ void DeclareUntil(Schema* k, const std::string& p, Until* u) {
   k->Number(p + ".speed_below", &u->speed_below, 0.0, 100.0);
   k->Number(p + ".pitch_below_rad", &u->pitch_below_rad, 0.0, 1.5);
   k->Number(p + ".force_below_n", &u->force_below_n, 0.0, 1e3);
+  k->Number(p + ".pitch_above_rad", &u->pitch_above_rad, 0.0, 1.5);
+  k->Number(p + ".force_above_n", &u->force_above_n, 0.0, 1e3);
+  k->Number(p + ".push_felt_above_n", &u->push_felt_above_n, -1e3, 1e3);
   k->Number(p + ".box_gap_below_m", &u->box_gap_below_m, -1.0, 10.0);
   k->Number(p + ".box_gap_above_m", &u->box_gap_above_m, 0.0, 10.0);
   k->Number(p + ".box_clear_m", &u->box_clear_m, 0.0, 10.0);
@@ -202,6 +205,9 @@ bool ScriptedPilot::Holds(const Until& u, const Observation& obs) const {
   check(u.speed_below >= 0.0, [&] { return std::abs(obs.robot_speed_m_s) < u.speed_below; });
   check(u.pitch_below_rad >= 0.0, [&] { return std::abs(obs.robot_pitch_rad) < u.pitch_below_rad; });
   check(u.force_below_n >= 0.0, [&] { return std::abs(obs.haptic_force_n) < u.force_below_n; });
+  check(u.pitch_above_rad >= 0.0, [&] { return std::abs(obs.robot_pitch_rad) > u.pitch_above_rad; });
+  check(u.force_above_n >= 0.0, [&] { return std::abs(obs.haptic_force_n) > u.force_above_n; });
+  check(u.push_felt_above_n > -1e9, [&] { return obs.haptic_force_n > u.push_felt_above_n; });
   check(u.box_gap_below_m > -1e9, [&] { return HandGap(obs) < u.box_gap_below_m; });
   check(u.box_gap_above_m >= 0.0, [&] { return HandGap(obs) > u.box_gap_above_m; });
   check(u.box_clear_m >= 0.0, [&] { return HandClearance(obs) > u.box_clear_m; });

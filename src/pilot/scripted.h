@@ -35,6 +35,9 @@ struct Until {
   double speed_below = -1.0;           // |robot speed| below, m/s
   double pitch_below_rad = -1.0;       // |robot pitch| below, as seen, rad
   double force_below_n = -1.0;         // |haptic force| felt below, N
+  double pitch_above_rad = -1.0;       // |robot pitch| above, as seen, rad (leaning too far)
+  double force_above_n = -1.0;         // |haptic force| felt above, N (pushed or pulled hard)
+  double push_felt_above_n = -1e9;     // haptic force felt pushing forward above, N (signed; set: > −1e9)
   double box_gap_below_m = -1e9;       // a robot hand is closer than this to the pushed face (set: > −1e9)
   double box_seated_m = -1.0;          // the box looks home: centre within this of the seat, heading within
   double box_seated_yaw_rad = 0.15;    // ... this of the slot's

@@ -186,6 +186,35 @@ TEST_F(PilotFileTest, APhaseWaitsForTheRobotToSettle) {
   EXPECT_EQ(step(), 1);
 }
 
+TEST_F(PilotFileTest, ABranchTakesTheLeaderToAResetWhenItLeansTooFarOrIsPushed) {
+  // The leader's reset (§V-B): the robot seen leaning past 0.08 rad either way, the haptic
+  // force felt above 60 N either way, or felt pushing the operator forward at all.
+  const std::string file =
+      "settings: {reaction_delay_s: 0}\n"
+      "phases:\n"
+      "  - name: lead\n    behaviour: hold\n    branches:\n"
+      "      - {when: {pitch_above_rad: 0.08}, next: reset}\n"
+      "      - {when: {force_above_n: 60}, next: reset}\n"
+      "      - {when: {push_felt_above_n: 0}, next: reset}\n"
+      "  - name: reset\n    behaviour: hold\n";
+  struct Case {
+    double pitch_rad, force_n;
+    int phase;
+  };
+  const Case cases[] = {{-0.05, -40.0, 0}, {0.07, -40.0, 0}, {0.09, -40.0, 1}, {-0.09, -40.0, 1},
+                        {0.0, -59.0, 0},   {0.0, -61.0, 1},  {0.0, -0.5, 0},   {0.0, 0.5, 1}};
+  for (const Case& c : cases) {
+    auto p = Scripted(file);
+    Observation o;
+    Intent in;
+    o.robot_pitch_rad = c.pitch_rad;
+    o.haptic_force_n = c.force_n;
+    o.time_s = 0.001;
+    p->Act(o, &in);
+    EXPECT_EQ(p->phase_index(), c.phase) << "pitch " << c.pitch_rad << " rad, force " << c.force_n << " N";
+  }
+}
+
 scenario::Scenario Load(const std::string& name, const std::vector<std::string>& overrides) {
   return scenario::LoadScenario(dlmsim::testing::SourceDir() + "/scenarios/" + name + ".yaml", overrides);
 }

@@ -123,8 +123,24 @@ TEST(CarryTest, LeaderTakesTheBarAlongTheArc) {
   EXPECT_LE(Crit(r, "bar_path_error_rms").value, 0.15);
   EXPECT_GE(Metric(r, "arc_swept_deg"), 60.0);
   EXPECT_LE(Metric(r, "bar_path_error_max_m"), 0.3);
-  EXPECT_EQ(Metric(r, "mode_share_s_D"), 0.0);  // led in P/P
   EXPECT_LE(Metric(r, "interaction_force_peak_n"), 15.0);
+  // §V-B: mostly P/P, with resets in π_s(D) while the collaborator resists, each bumpless.
+  EXPECT_GE(Crit(r, "leads_in_p").value, 0.8);
+  EXPECT_GE(Crit(r, "resets_in_d").value, 1.0);
+  EXPECT_TRUE(Crit(r, "bumpless_switches").pass);
+  EXPECT_LE(Crit(r, "resisted_force_peak").value, 30.0);
+}
+
+// Without the resets the leader pushes through the resistance in P: the collaborator takes
+// far more force while resisting, and the lean that the resets would have caught.
+TEST(CarryTest, LeaderWithoutResetsPushesThroughTheResistance) {
+  const RunResult with = RunScenario("hrc_leader");
+  const RunResult without = RunScenario("hrc_leader_no_reset");
+  ASSERT_FALSE(without.error) << without.error_reason;
+  EXPECT_TRUE(without.verdict.expectation_met) << without.verdict.reason;
+  EXPECT_EQ(Crit(without, "resets_in_d").value, 0.0);
+  EXPECT_GE(Metric(without, "resisted_force_peak_n"), 1.5 * Metric(with, "resisted_force_peak_n"));
+  EXPECT_GT(Metric(without, "max_abs_pitch_rad"), Metric(with, "max_abs_pitch_rad"));
 }
 
 // Every criterion of every shipped scenario says, in one line, what its value measures (the

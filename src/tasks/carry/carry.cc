@@ -12,6 +12,9 @@ namespace {
 
 // The leader's arc counts from this far round (the bar has started along it), rad.
 constexpr double kArcStartRad = 2.0 * std::numbers::pi / 180.0;
+// The hands-vs-bar-turn correlation samples every this many steps (10 ms at 1 kHz): the bar's
+// yaw rate as a difference over that span.
+constexpr long kTurnSampleSteps = 10;
 
 }  // namespace
 
@@ -37,6 +40,9 @@ void LeaderSettings::Declare(Schema* k) {
   k->Number("grading.arc_radius_m", &arc_radius_m, 0.1, 100.0);
   k->Number("grading.arc_deg", &arc_deg, -360.0, 360.0);
   k->Number("grading.path_rms_m", &path_rms_m, 0.0, 100.0);
+  k->Number("grading.lead_p_share", &lead_p_share, 0.0, 1.0);
+  k->Integer("grading.resets_min", &resets_min, 0, 1000);
+  k->Number("grading.resisted_peak_n", &resisted_peak_n, 0.0, 1e4);
 }
 
 std::unique_ptr<TaskSettings> MakeFollowerSettings() {
@@ -63,6 +69,9 @@ CarryTask::CarryTask(const LeaderSettings& s, const TaskContext& c)
       arc_radius_m_(s.arc_radius_m),
       arc_deg_(s.arc_deg),
       path_rms_m_(s.path_rms_m),
+      lead_p_share_(s.lead_p_share),
+      resisted_peak_n_(s.resisted_peak_n),
+      resets_min_(s.resets_min),
       common_(c.common),
       source_(c.scenario_file.empty() ? std::string("scenario") : c.scenario_file) {}
 
@@ -81,6 +90,33 @@ void CarryTask::PlaceState(const mjModel* m, mjData* d, const world::SceneIndex&
 void CarryTask::Reset(const mjModel* m, const grading::RunIndices& ids) {
   upright_.Reset(m, ids);
   collaborator_.emplace(m, world_.bar, world_.collaborator, *ids.scene, *ids.robot);
+  resists_ = world_.collaborator.mode == "follow" && world_.collaborator.resist_at_s >= 0.0;
+}
+
+void CarryTask::ObserveLead(const grading::StepView& v) {
+  const double t = v.d->time, dt = v.m->opt.timestep;
+  const bool d_mode = v.controller->u_s == Mode::kD;
+  latched_s_ += dt;
+  if (!d_mode) latched_p_s_ += dt;
+  if (in_d_ && !d_mode) ++resets_;
+  in_d_ = d_mode;
+  if (turn_step_++ % kTurnSampleSteps != 0) return;
+  const mjtNum* r = v.d->xmat + 9 * v.scene->bar_body;
+  const double yaw = std::atan2(r[3], r[0]);
+  if (last_bar_t_ >= 0.0 && t > last_bar_t_) {
+    // Each hand's x in the torso frame: the x row of Rᵀ (hand − torso).
+    const mjtNum* R = v.d->xmat + 9 * v.robot->torso_body;
+    const mjtNum* o = v.d->xpos + 3 * v.robot->torso_body;
+    double hx[2];
+    for (int a = 0; a < 2; ++a) {
+      const mjtNum* h = v.d->xpos + 3 * v.robot->hand_body[a];
+      hx[a] = R[0] * (h[0] - o[0]) + R[3] * (h[1] - o[1]) + R[6] * (h[2] - o[2]);
+    }
+    const double rate = std::remainder(yaw - last_bar_yaw_, 2.0 * std::numbers::pi) / (t - last_bar_t_);
+    hands_turn_.Add(hx[1] - hx[0], rate);  // right ahead of left turns the bar left (+)
+  }
+  last_bar_yaw_ = yaw;
+  last_bar_t_ = t;
 }
 
 void CarryTask::Act(mjModel* m, mjData* d, double dt_s) { collaborator_->Step(m, d, dt_s); }
@@ -159,13 +195,24 @@ void CarryTask::Observe(const grading::StepView& v) {
   // vertical part is the weight it carries).
   const mjtNum* x = v.d->xfrc_applied + 6 * w.bar_body;
   const double f = std::hypot(x[0], x[1]);
-  ++n_;
-  sum_f2_ += f * f;
-  sum_lift_n_ += x[2];
-  if (f > peak_n_) {
-    peak_n_ = f;
-    peak_t_ = v.d->time;
+  // While the collaborator resists, and until their arm has let go of what it held.
+  if (collaborator_->Resisting(v.d->time, collaborator_->RelaxTime())) {
+    ++resist_n_;
+    if (f > resist_peak_n_) {
+      resist_peak_n_ = f;
+      resist_peak_t_ = v.d->time;
+    }
+  } else {
+    ++n_;
+    sum_f2_ += f * f;
+    if (f > peak_n_) {
+      peak_n_ = f;
+      peak_t_ = v.d->time;
+    }
   }
+  sum_lift_n_ += x[2];
+
+  if (leader_) ObserveLead(v);
 
   const mjtNum* h = v.d->mocap_pos + 3 * w.collaborator_mocap;
   const double a = axis_[0] * (h[0] - hand0_[0]) + axis_[1] * (h[1] - hand0_[1]);
@@ -240,7 +287,9 @@ void CarryTask::Finish(const control::RobotController& /*ctrl*/, grading::GradeR
                interaction_.peak_n,
                "N",
                "",
-               "largest horizontal force between the collaborator's hand and the bar after the latch"};
+               resists_ ? "largest horizontal force between the collaborator's hand and the bar after the latch, "
+                          "while the collaborator does not resist"
+                        : "largest horizontal force between the collaborator's hand and the bar after the latch"};
   if (!fp.pass) {
     std::snprintf(buf, sizeof(buf), "the collaborator's hand felt %.1f N at t = %.2f s", peak_n_, peak_t_);
     fp.reason = n_ ? buf : "never latched: no interaction to judge";
@@ -252,14 +301,15 @@ void CarryTask::Finish(const control::RobotController& /*ctrl*/, grading::GradeR
                interaction_.rms_n,
                "N",
                "",
-               "RMS horizontal force between the collaborator's hand and the bar after the latch"};
+               resists_ ? "RMS horizontal force between the collaborator's hand and the bar after the latch, while "
+                          "the collaborator does not resist"
+                        : "RMS horizontal force between the collaborator's hand and the bar after the latch"};
   if (!fr.pass) {
     std::snprintf(buf, sizeof(buf), "RMS %.2f N at the collaborator's hand while carrying", rms);
     fr.reason = n_ ? buf : "never latched: no interaction to judge";
   }
   r->criteria.push_back(fr);
 
-  const double n = static_cast<double>(n_);
   const double corr = follow_.R();
   const double path_rms = path_n_ ? std::sqrt(path_e2_ / static_cast<double>(path_n_)) : 0.0;
   const double swept_deg = max_swept_rad_ * kRadToDeg;
@@ -330,12 +380,55 @@ void CarryTask::Finish(const control::RobotController& /*ctrl*/, grading::GradeR
       ac.reason = buf;
     }
     r->criteria.push_back(ac);
+    const double p_share = latched_s_ > 0.0 ? latched_p_s_ / latched_s_ : 0.0;
+    Criterion lp{"leads_in_p",
+                 latched_s_ > 0.0 && p_share >= lead_p_share_,
+                 p_share,
+                 lead_p_share_,
+                 "share of time",
+                 "",
+                 "share of the time after the latch in pi_s(P), the leader's stiff and precise mapping (§V-B)"};
+    if (!lp.pass) {
+      std::snprintf(buf, sizeof(buf), "pi_s(P) for %.0f%% of the time after the latch", 100.0 * p_share);
+      lp.reason = latched_s_ > 0.0 ? buf : "never latched: no lead to judge";
+    }
+    r->criteria.push_back(lp);
+    if (resists_) {
+      Criterion rs{"resets_in_d",
+                   resets_ >= resets_min_,
+                   static_cast<double>(resets_),
+                   static_cast<double>(resets_min_),
+                   "resets",
+                   "",
+                   "times the leader went to pi_s(D) and back to P after the latch: the reset of §V-B when the "
+                   "collaborator resists"};
+      if (!rs.pass) {
+        std::snprintf(buf, sizeof(buf), "%d reset(s) in pi_s(D) after the latch", resets_);
+        rs.reason = buf;
+      }
+      r->criteria.push_back(rs);
+      Criterion rp{"resisted_force_peak",
+                   resist_n_ > 0 && resist_peak_n_ <= resisted_peak_n_,
+                   resist_peak_n_,
+                   resisted_peak_n_,
+                   "N",
+                   "",
+                   "largest horizontal force at the collaborator's hand while they resist (and their arm lets go "
+                   "after): the leader gives way rather than pushing through"};
+      if (!rp.pass) {
+        std::snprintf(buf, sizeof(buf), "the resisting collaborator's hand felt %.1f N at t = %.2f s", resist_peak_n_,
+                      resist_peak_t_);
+        rp.reason = resist_n_ > 0 ? buf : "the collaborator never resisted while latched";
+      }
+      r->criteria.push_back(rp);
+    }
   }
   r->metrics.emplace_back("latch_time_s", latch_t_);
   r->metrics.emplace_back("interaction_force_peak_n", peak_n_);
   r->metrics.emplace_back("interaction_force_peak_t_s", peak_t_);
   r->metrics.emplace_back("interaction_force_rms_n", rms);
-  r->metrics.emplace_back("collaborator_lift_mean_n", n_ ? sum_lift_n_ / n : 0.0);
+  const long all_n = n_ + resist_n_;
+  r->metrics.emplace_back("collaborator_lift_mean_n", all_n ? sum_lift_n_ / static_cast<double>(all_n) : 0.0);
   r->metrics.emplace_back("max_latch_stretch_m", max_stretch_m_);
   r->metrics.emplace_back("bar_drop_m", drop_m);
   r->metrics.emplace_back("follow_correlation", corr);
@@ -345,6 +438,15 @@ void CarryTask::Finish(const control::RobotController& /*ctrl*/, grading::GradeR
     r->metrics.emplace_back("grip_force_corr_rotating", rotate_forces_.R());
     r->metrics.emplace_back("grip_force_corr_translating", translate_forces_.R());
     r->metrics.emplace_back("base_travel_rotating_m", rotate_base_travel_);
+  }
+  if (leader_) {
+    r->metrics.emplace_back("lead_p_share", latched_s_ > 0.0 ? latched_p_s_ / latched_s_ : 0.0);
+    r->metrics.emplace_back("lead_resets_in_d", resets_);
+    r->metrics.emplace_back("hands_turn_corr", hands_turn_.R());
+  }
+  if (resists_) {
+    r->metrics.emplace_back("resisted_force_peak_n", resist_peak_n_);
+    r->metrics.emplace_back("resisted_force_peak_t_s", resist_peak_t_);
   }
   r->metrics.emplace_back("arc_swept_deg", swept_deg);
   r->metrics.emplace_back("bar_path_error_rms_m", path_rms);

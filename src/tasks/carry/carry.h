@@ -7,6 +7,7 @@
 #ifndef DLMSIM_TASKS_CARRY_CARRY_H_
 #define DLMSIM_TASKS_CARRY_CARRY_H_
 
+#include <cstdint>
 #include <memory>
 #include <optional>
 
@@ -42,6 +43,13 @@ struct LeaderSettings {
   double arc_radius_m = 1.5;  // the bar centre's intended arc (turning left for arc_deg > 0)
   double arc_deg = 60.0;      // ... swept at least this far
   double path_rms_m = 0.15;   // ... with this RMS distance from the arc
+  // §V-B: the leader is mostly in π_s(P) (this share of the time after the latch), and when
+  // the collaborator resists (world.collaborator.resist_at_s) it resets in π_s(D) — at least
+  // resets_min times back to P — rather than pushing through: the collaborator's force while
+  // they resist stays at most resisted_peak_n.
+  double lead_p_share = 0.8;
+  std::int64_t resets_min = 1;
+  double resisted_peak_n = 30.0;
   void Declare(Schema* k);
 };
 
@@ -64,6 +72,8 @@ class CarryTask final : public Task {
 
  private:
   void OnLatch(const grading::StepView& v);
+  // The leader's modes after the latch and how its hands turn the bar.
+  void ObserveLead(const grading::StepView& v);
   // The x components, in the torso frame, of the latches' true forces on the robot's hands.
   void GripForcesX(const grading::StepView& v, double out_n[2]) const;
 
@@ -71,6 +81,8 @@ class CarryTask final : public Task {
   InteractionLimits interaction_;
   bool leader_ = false;
   double follow_corr_ = 0.9, arc_radius_m_ = 1.5, arc_deg_ = 60.0, path_rms_m_ = 0.15;
+  double lead_p_share_ = 0.8, resisted_peak_n_ = 30.0;
+  std::int64_t resets_min_ = 1;
   double rotate_force_corr_max_ = -0.7, translate_force_corr_min_ = 0.7;
   grading::CommonGrading common_;
   std::string source_;
@@ -80,9 +92,23 @@ class CarryTask final : public Task {
   bool started_ = false, latched_ = false, released_ = false;
   double latch_t_ = -1.0, release_t_ = -1.0;
   double bar_z0_ = 0.0, min_bar_z_ = 0.0, max_stretch_m_ = 0.0;
-  // Interaction force (horizontal, at the collaborator's hand) after the latch.
+  // Interaction force (horizontal, at the collaborator's hand) after the latch, while the
+  // collaborator cooperates; and its peak while they resist (Collaborator::Resisting, grown
+  // by the arm's RelaxTime).
   long n_ = 0;
   double peak_n_ = 0.0, peak_t_ = 0.0, sum_f2_ = 0.0, sum_lift_n_ = 0.0;
+  bool resists_ = false;  // the collaborator has a resistance window
+  long resist_n_ = 0;
+  double resist_peak_n_ = 0.0, resist_peak_t_ = 0.0;
+  // Leader: time after the latch, and in π_s(P); π_s(D) episodes after the latch that ended in P.
+  double latched_s_ = 0.0, latched_p_s_ = 0.0;
+  bool in_d_ = false;
+  int resets_ = 0;
+  // Leader: how the hands turn the bar — the right hand's x minus the left's (torso frame)
+  // against the bar's yaw rate, sampled every kTurnSampleSteps steps.
+  grading::Correlation hands_turn_;
+  long turn_step_ = 0;
+  double last_bar_yaw_ = 0.0, last_bar_t_ = -1.0;
   // Follower: displacements along the bar's axis at the latch, of the collaborator's hand
   // (a) and the robot base (b), for their correlation.
   double axis_[2] = {1.0, 0.0}, hand0_[2] = {0.0, 0.0}, base0_[2] = {0.0, 0.0};

@@ -59,6 +59,9 @@ void CarryWorldSettings::Declare(Schema* k) {
   k->Number("world.collaborator.pause_s", &c.pause_s, 0.0, 60.0);
   k->Number("world.collaborator.admittance_n_s_m", &c.admittance_n_s_m, 1.0, 1e4);
   k->Number("world.collaborator.rot_admittance_nm_s_rad", &c.rot_admittance_nm_s_rad, 0.01, 1e3);
+  k->Number("world.collaborator.resist_at_s", &c.resist_at_s, -1.0, 3600.0);
+  k->Number("world.collaborator.resist_s", &c.resist_s, 0.0, 3600.0);
+  k->Number("world.collaborator.resist_admittance_n_s_m", &c.resist_admittance_n_s_m, 1.0, 1e5);
 }
 
 void EditBarModel(const BarSettings& bar, mjModel* m, const world::SceneIndex& w) {
@@ -172,9 +175,12 @@ void Collaborator::MoveHand(mjData* d, double t_s, double dt_s) {
     // damping acts on the hand's velocity too, so solve for it: B v = −(f_e + D v), with
     // f_e the spring force without the hand-velocity term (last step's state).
     if (latched_) {
-      h[0] -= dt_s * elastic_n_[0] / (c_.admittance_n_s_m + c_.damping_n_s_m);
-      h[1] -= dt_s * elastic_n_[1] / (c_.admittance_n_s_m + c_.damping_n_s_m);
-      hand_yaw_rad_ -= dt_s * elastic_tz_nm_ / (c_.rot_admittance_nm_s_rad + c_.rot_damping_nm_s_rad);
+      const bool resist = Resisting(t_s);
+      const double b = resist ? c_.resist_admittance_n_s_m : c_.admittance_n_s_m;
+      const double b_rot = c_.rot_admittance_nm_s_rad * (resist ? b / c_.admittance_n_s_m : 1.0);
+      h[0] -= dt_s * elastic_n_[0] / (b + c_.damping_n_s_m);
+      h[1] -= dt_s * elastic_n_[1] / (b + c_.damping_n_s_m);
+      hand_yaw_rad_ -= dt_s * elastic_tz_nm_ / (b_rot + c_.rot_damping_nm_s_rad);
     }
   } else if (latched_ && t_s >= latch_time_s_ + c_.wait_s) {
     if (!trajectory_started_) StartTrajectory(d);
@@ -216,6 +222,14 @@ void Collaborator::MoveHand(mjData* d, double t_s, double dt_s) {
   for (int i = 0; i < 3; ++i) hand_vel_[i] = (h[i] - prev[i]) / dt_s;
   hand_yaw_rate_ = (hand_yaw_rad_ - prev_yaw) / dt_s;
 }
+
+bool Collaborator::Resisting(double t_s, double after_s) const {
+  if (!follow_ || latch_time_s_ < 0.0 || c_.resist_at_s < 0.0) return false;
+  const double tau = t_s - latch_time_s_;
+  return tau >= c_.resist_at_s && tau < c_.resist_at_s + c_.resist_s + after_s;
+}
+
+double Collaborator::RelaxTime() const { return 5.0 * (c_.admittance_n_s_m + c_.damping_n_s_m) / c_.stiffness_n_m; }
 
 LeadPhase Collaborator::Phase(double t_s) const {
   if (follow_ || latch_time_s_ < 0.0) return LeadPhase::kNone;

@@ -52,6 +52,13 @@ struct CollaboratorSettings {
   // follow: hand velocity = felt force / admittance damping (and the same in yaw).
   double admittance_n_s_m = 25.0;
   double rot_admittance_nm_s_rad = 3.0;
+  // follow: a collaborator who resists for a while — from resist_at_s after the latch, for
+  // resist_s, they dig in: their admittance is resist_admittance_n_s_m (and the yaw
+  // admittance scaled by the same factor), so the bar hardly moves however it is pushed or
+  // pulled. resist_at_s < 0: never.
+  double resist_at_s = -1.0;
+  double resist_s = 3.0;
+  double resist_admittance_n_s_m = 500.0;
 };
 
 // world.bar.* and world.collaborator.*, the carry tasks' own world keys.
@@ -83,6 +90,12 @@ class Collaborator {
   // The lead trajectory's phase at time t_s (by the clock the trajectory runs on: from the
   // latch, after wait_s).
   LeadPhase Phase(double t_s) const;
+  // Whether a following collaborator resists at time t_s (resist_at_s … + resist_s after the
+  // latch, the window grown by after_s at its end); false in mode "lead" and before the latch.
+  bool Resisting(double t_s, double after_s = 0.0) const;
+  // How long the arm's spring takes to let go of what it held once the resistance ends: five
+  // time constants of the hand's admittance against it, 5 (B + D) / K, s.
+  double RelaxTime() const;
 
   bool latched() const { return latched_; }
   double latch_time_s() const { return latch_time_s_; }

@@ -138,5 +138,39 @@ TEST(CollaboratorTest, LeadPhasesLabelWhatTheHandDoes) {
   EXPECT_EQ(follower.Phase(d->time + 1.0), LeadPhase::kNone) << "a collaborator that follows has no script";
 }
 
+// A collaborator who resists does so in its window after the latch (grown by after_s for the
+// grader), only in mode "follow"; its arm lets go in five time constants of its admittance.
+TEST(CollaboratorTest, ResistanceFollowsItsWindowAfterTheLatch) {
+  const scenario::Scenario s =
+      scenario::LoadScenario("", {"world.scene=carry", "task=hrc_leader", "world.collaborator.mode=follow",
+                                  "world.collaborator.resist_at_s=2", "world.collaborator.resist_s=3"});
+  const LeaderSettings& f = *scenario::TaskValues<LeaderSettings>(s);
+  plant::Plant plant(plant::LoadModel(dlmsim::testing::ModelDir() + "/scene_carry.xml"), "scene_carry.xml");
+  const world::SceneIndex w = SetUpCarryScene(s, &plant);
+  mjModel* m = plant.mutable_model();
+  mjData* d = plant.mutable_data();
+  Collaborator carry(m, f.world.bar, f.world.collaborator, w, plant.index());
+  EXPECT_FALSE(carry.Resisting(3.0)) << "not latched yet";
+  PutHandlesBesideHands(m, d, w, plant.index(), 0.0);
+  carry.Step(m, d, 0.001);
+  ASSERT_TRUE(carry.latched());
+  const double t0 = carry.latch_time_s();
+  EXPECT_FALSE(carry.Resisting(t0 + 1.99));
+  EXPECT_TRUE(carry.Resisting(t0 + 2.0));
+  EXPECT_TRUE(carry.Resisting(t0 + 4.99));
+  EXPECT_FALSE(carry.Resisting(t0 + 5.0));
+  EXPECT_TRUE(carry.Resisting(t0 + 5.5, 1.0));
+  // K 300 N/m, D 30 N·s/m, B 25 N·s/m: τ = 0.183 s.
+  EXPECT_NEAR(carry.RelaxTime(), 5.0 * (25.0 + 30.0) / 300.0, 1e-12);
+
+  const scenario::Scenario lead = scenario::LoadScenario(
+      "", {"world.scene=carry", "task=hrc_leader", "world.collaborator.mode=lead", "world.collaborator.resist_at_s=2"});
+  const LeaderSettings& l = *scenario::TaskValues<LeaderSettings>(lead);
+  Collaborator leading(m, l.world.bar, l.world.collaborator, w, plant.index());
+  leading.Step(m, d, 0.001);
+  ASSERT_TRUE(leading.latched());
+  EXPECT_FALSE(leading.Resisting(leading.latch_time_s() + 3.0)) << "a collaborator who leads never resists";
+}
+
 }  // namespace
 }  // namespace dlmsim::tasks::carry
