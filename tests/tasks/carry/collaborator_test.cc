@@ -23,6 +23,19 @@ world::SceneIndex SetUpCarryScene(const scenario::Scenario& s, plant::Plant* pla
   return world::SetUpScene(s.world, plant, task.get());
 }
 
+// A fresh carry scene for scenario `s`: the plant, its scene indices, its model and data.
+struct CarryScene {
+  explicit CarryScene(const scenario::Scenario& s)
+      : plant(plant::LoadModel(dlmsim::testing::ModelDir() + "/scene_carry.xml"), "scene_carry.xml"),
+        w(SetUpCarryScene(s, &plant)),
+        m(plant.mutable_model()),
+        d(plant.mutable_data()) {}
+  plant::Plant plant;
+  world::SceneIndex w;
+  mjModel* m;
+  mjData* d;
+};
+
 // Moves the handles (sites in the bar's frame) so that each sits `offset_m` beside its hand
 // along world y, then recomputes the kinematics.
 void PutHandlesBesideHands(mjModel* m, mjData* d, const world::SceneIndex& w, const plant::RobotIndex& r,
@@ -45,10 +58,8 @@ TEST(CollaboratorTest, LatchClosesOnlyWithinCaptureDistance) {
       scenario::LoadScenario("", {"world.scene=carry", "task=hrc_follower", "world.bar.capture_m=0.04"});
   const FollowerSettings& f = *scenario::TaskValues<FollowerSettings>(s);
   for (const double offset : {0.03, 0.05}) {
-    plant::Plant plant(plant::LoadModel(dlmsim::testing::ModelDir() + "/scene_carry.xml"), "scene_carry.xml");
-    const world::SceneIndex w = SetUpCarryScene(s, &plant);
-    mjModel* m = plant.mutable_model();
-    mjData* d = plant.mutable_data();
+    CarryScene scene(s);
+    auto& [plant, w, m, d] = scene;
     Collaborator carry(m, f.world.bar, f.world.collaborator, w, plant.index());
     // Far away (the robot stands 0.5 m short of the handles): nothing closes.
     carry.Step(m, d, 0.001);
@@ -70,10 +81,8 @@ TEST(CollaboratorTest, LatchClosesOnlyWithinCaptureDistance) {
     }
   }
   // One hand in reach, the other not: still open.
-  plant::Plant plant(plant::LoadModel(dlmsim::testing::ModelDir() + "/scene_carry.xml"), "scene_carry.xml");
-  const world::SceneIndex w = SetUpCarryScene(s, &plant);
-  mjModel* m = plant.mutable_model();
-  mjData* d = plant.mutable_data();
+  CarryScene scene(s);
+  auto& [plant, w, m, d] = scene;
   Collaborator carry(m, f.world.bar, f.world.collaborator, w, plant.index());
   PutHandlesBesideHands(m, d, w, plant.index(), 0.0);
   m->site_pos[3 * w.bar_handle_site[1] + 0] += 0.1;
@@ -90,10 +99,8 @@ TEST(CollaboratorTest, LeadPhasesLabelWhatTheHandDoes) {
       "", {"world.scene=carry", "task=hrc_follower", "world.collaborator.move_s=2", "world.collaborator.pause_s=0.5",
            "world.collaborator.rotate_s=1", "world.collaborator.wait_s=0.5"});
   const FollowerSettings& f = *scenario::TaskValues<FollowerSettings>(s);
-  plant::Plant plant(plant::LoadModel(dlmsim::testing::ModelDir() + "/scene_carry.xml"), "scene_carry.xml");
-  const world::SceneIndex w = SetUpCarryScene(s, &plant);
-  mjModel* m = plant.mutable_model();
-  mjData* d = plant.mutable_data();
+  CarryScene scene(s);
+  auto& [plant, w, m, d] = scene;
   Collaborator carry(m, f.world.bar, f.world.collaborator, w, plant.index());
   EXPECT_EQ(carry.Phase(0.0), LeadPhase::kNone) << "not latched";
   PutHandlesBesideHands(m, d, w, plant.index(), 0.0);
@@ -145,10 +152,8 @@ TEST(CollaboratorTest, ResistanceFollowsItsWindowAfterTheLatch) {
       scenario::LoadScenario("", {"world.scene=carry", "task=hrc_leader", "world.collaborator.mode=follow",
                                   "world.collaborator.resist_at_s=2", "world.collaborator.resist_s=3"});
   const LeaderSettings& f = *scenario::TaskValues<LeaderSettings>(s);
-  plant::Plant plant(plant::LoadModel(dlmsim::testing::ModelDir() + "/scene_carry.xml"), "scene_carry.xml");
-  const world::SceneIndex w = SetUpCarryScene(s, &plant);
-  mjModel* m = plant.mutable_model();
-  mjData* d = plant.mutable_data();
+  CarryScene scene(s);
+  auto& [plant, w, m, d] = scene;
   Collaborator carry(m, f.world.bar, f.world.collaborator, w, plant.index());
   EXPECT_FALSE(carry.Resisting(3.0)) << "not latched yet";
   PutHandlesBesideHands(m, d, w, plant.index(), 0.0);
