@@ -1,7 +1,9 @@
 # Collaborative carry, leader role (paper §V-B, Fig. 6D): latch onto the bar in P/P, then
 # lead mostly in P/P (velocity mode, heading by π_y(P), joint-space arms: stiff and precise)
-# along a 1.5 m arc to the left, turning the bar onto the arc with the hands — the left
-# pulled back, the right pushed forward.
+# along a 1.5 m arc to the left, turning the bar and the collaborator with the hands — the
+# left pulled back, the right pushed forward, as far apart as the turn rate wanted
+# (`hands_turn_per_s` 0.5: 0.1 rad/s of turn is 0.2 rad of bar to base), while the base turns
+# toward the bar as seen; so the bar turns as fast as the hands are apart (Fig. 6D, t = 44 s).
 # "At times, the teleoperator would switch into π_s(D) to reset the desired base position
 # ... if they noticed the robot was leaning too far or the human collaborator was resisting
 # motion" (§V-B): the pilot leaves the lead for a reset when it sees the robot lean forward
@@ -25,7 +27,7 @@ phases:
   - name: lead
     behaviour: lead_arc
     modes: {s: P}
-    params: {radius_m: 1.5, angle_deg: 65, speed_m_s: 0.15}
+    params: {radius_m: 1.5, angle_deg: 65, speed_m_s: 0.15, hands_turn_per_s: 0.5}
     branches:
       - {when: {pitch_above_rad: 0.08}, next: reset}
       - {when: {elapsed_s: 1.5, push_felt_above_n: 0}, next: reset}

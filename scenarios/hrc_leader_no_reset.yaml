@@ -1,7 +1,9 @@
 # The leader against the resisting collaborator of hrc_leader, with a pilot that never resets
 # in π_s(D) (pilots/hrc_leader_no_reset.yaml): it pushes through in P, its desired position
 # running ahead of the held-back robot, and the collaborator takes the push. An ablation of
-# the resets: it passes when exactly resets_in_d and resisted_force_peak fail.
+# the resets: it passes when exactly resets_in_d and resisted_force_peak fail, and — measured —
+# bar_turned_by_hands: pushed through, the bar's turn no longer follows the hands (r = 0.66
+# against 0.78 with the resets).
 name: hrc_leader_no_reset
 description: hrc_leader without the resets in D (ablation); the resisting collaborator is pushed through.
 task: hrc_leader
@@ -42,4 +44,4 @@ controller:
   yaw_omega_n: 6
 expect:
   verdict: fail
-  failing: [resets_in_d, resisted_force_peak]
+  failing: [resets_in_d, resisted_force_peak, bar_turned_by_hands]

@@ -169,6 +169,7 @@ void LeadArc::Declare(Schema* k, LeadArc* b) {
   k->Number("params.arm_scale", &b->arm_scale_, 0.1, 2.0);
   k->Number("params.turn_rate_rad_s", &b->turn_rate_rad_s_, 0.0, 5.0);
   k->Number("params.adapt_per_s", &b->adapt_per_s_, 0.0, 10.0);
+  k->Number("params.hands_turn_per_s", &b->hands_turn_per_s_, 0.0, 10.0);
 }
 
 void LeadArc::Start(const Observation& o) {
@@ -222,15 +223,22 @@ void LeadArc::Act(const Observation& o, double t, Intent* in) {
   const double lean = std::clamp(v / k_v_, -0.1, 0.1);
   bias_rad_ = std::clamp(bias_rad_ + adapt_per_s_ * (lean - o.self.theta_h_rad) * dt, -0.3, 0.3);
   in->lean_rad = lean + bias_rad_;
+  // Turning by the hands (hands_turn_per_s > 0): the hands set the bar's angle to the base for
+  // the turn rate wanted (one back, the other forward), and the base turns toward the bar as
+  // seen at hands_turn_per_s per radian of it — so the bar and the collaborator turn as fast
+  // as the hands are apart. Otherwise the base turns at that rate and the hands put the bar on
+  // the arc's tangent.
+  const double rel = WrapAngle(o.bar_yaw_rad - o.robot.yaw_rad);
+  const double turn = hands_turn_per_s_ > 0.0 ? hands_turn_per_s_ * rel : w;
   // Heading: the turn rate integrated into a heading the torso steers to (π_y(P)), with the
   // rate fed forward through k_y.
-  heading_cmd_rad_ = WrapAngle(heading_cmd_rad_ + w * dt);
-  yaw_integral_ = std::clamp(yaw_integral_ + w * dt / k_y_, -kYawLimitRad, kYawLimitRad);
+  heading_cmd_rad_ = WrapAngle(heading_cmd_rad_ + turn * dt);
+  yaw_integral_ = std::clamp(yaw_integral_ + turn * dt / k_y_, -kYawLimitRad, kYawLimitRad);
   in->yaw_rad = SteerTorso(o, &yaw_integral_, heading_cmd_rad_, k_y_, yaw_lead_, yaw_gain_per_s_, dt);
-  // The bar onto the arc's tangent at its centre: pull one hand back, push the other forward.
   const double tangent = std::atan2(ty, tx);
-  const double want =
-      std::clamp(bar_turn_gain_ * WrapAngle(tangent - o.robot.yaw_rad), -max_bar_turn_rad_, max_bar_turn_rad_);
+  const double want = std::clamp(
+      hands_turn_per_s_ > 0.0 ? w / hands_turn_per_s_ : bar_turn_gain_ * WrapAngle(tangent - o.robot.yaw_rad),
+      -max_bar_turn_rad_, max_bar_turn_rad_);
   bar_turn_rad_ += std::clamp(want - bar_turn_rad_, -0.3 * dt, 0.3 * dt);
   const double d = HalfSpan(o) * std::sin(bar_turn_rad_) / arm_scale_;
   CarryArms turned = arms_;

@@ -68,7 +68,9 @@ class FollowBar final : public Behaviour {
 // is steered along a circle of radius_m through where it started, tangent to the bar, for
 // angle_deg (left for > 0). The robot drives its speed and heading so that the bar's centre
 // (a point ahead of the base) moves along the arc; the hands turn the bar onto the arc's
-// tangent, one pulled back and the other pushed forward. Started again (a phase that comes
+// tangent, one pulled back and the other pushed forward. With hands_turn_per_s > 0 the hands
+// do the turning instead: they hold the bar at (turn rate wanted) / hands_turn_per_s to the
+// base, and the base turns toward the bar at hands_turn_per_s per radian. Started again (a phase that comes
 // back to it, after a reset in π_s(D)), it goes on along the same arc: the sweep so far, the
 // hands and the bar's turn are kept; the speed ramps up again from the restart.
 class LeadArc final : public Behaviour {
@@ -81,7 +83,7 @@ class LeadArc final : public Behaviour {
   double radius_m_ = 1.5, angle_deg_ = 60.0, speed_m_s_ = 0.15, ramp_s_ = 1.5, path_gain_per_s_ = 1.0;
   double k_v_ = 3.0, k_y_ = 1.5, yaw_gain_per_s_ = 3.0, yaw_lead_ = 0.5;
   double bar_turn_gain_ = 1.0, max_bar_turn_rad_ = 0.4, arm_scale_ = 0.593, turn_rate_rad_s_ = 0.3;
-  double adapt_per_s_ = 2.0, bias_rad_ = 0.0;
+  double adapt_per_s_ = 2.0, bias_rad_ = 0.0, hands_turn_per_s_ = 0.0;
   CarryArms arms_;
   double centre_[2] = {0.0, 0.0}, side_ = 1.0, last_psi_ = 0.0, swept_rad_ = 0.0;
   double heading_cmd_rad_ = 0.0, yaw_integral_ = 0.0, bar_turn_rad_ = 0.0, last_t_ = 0.0;

@@ -129,6 +129,8 @@ TEST(CarryTest, LeaderTakesTheBarAlongTheArc) {
   EXPECT_GE(Crit(r, "resets_in_d").value, 1.0);
   EXPECT_TRUE(Crit(r, "bumpless_switches").pass);
   EXPECT_LE(Crit(r, "resisted_force_peak").value, 30.0);
+  // Fig. 6D: the bar turned by pulling one hand back and pushing the other forward.
+  EXPECT_GE(Crit(r, "bar_turned_by_hands").value, 0.7);
 }
 
 // Without the resets the leader pushes through the resistance in P: the collaborator takes

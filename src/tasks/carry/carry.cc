@@ -43,6 +43,7 @@ void LeaderSettings::Declare(Schema* k) {
   k->Number("grading.lead_p_share", &lead_p_share, 0.0, 1.0);
   k->Integer("grading.resets_min", &resets_min, 0, 1000);
   k->Number("grading.resisted_peak_n", &resisted_peak_n, 0.0, 1e4);
+  k->Number("grading.hands_turn_corr_min", &hands_turn_corr_min, -1.0, 1.0);
 }
 
 std::unique_ptr<TaskSettings> MakeFollowerSettings() {
@@ -71,6 +72,7 @@ CarryTask::CarryTask(const LeaderSettings& s, const TaskContext& c)
       path_rms_m_(s.path_rms_m),
       lead_p_share_(s.lead_p_share),
       resisted_peak_n_(s.resisted_peak_n),
+      hands_turn_corr_min_(s.hands_turn_corr_min),
       resets_min_(s.resets_min),
       common_(c.common),
       source_(c.scenario_file.empty() ? std::string("scenario") : c.scenario_file) {}
@@ -393,6 +395,20 @@ void CarryTask::Finish(const control::RobotController& /*ctrl*/, grading::GradeR
       lp.reason = latched_s_ > 0.0 ? buf : "never latched: no lead to judge";
     }
     r->criteria.push_back(lp);
+    const double turn_r = hands_turn_.R();
+    Criterion ht{"bar_turned_by_hands",
+                 hands_turn_.count() > 1 && turn_r >= hands_turn_corr_min_,
+                 turn_r,
+                 hands_turn_corr_min_,
+                 "r (hands x)",
+                 "",
+                 "correlation of the right hand's x minus the left's (torso frame) with the bar's yaw rate after the "
+                 "latch: the bar turned by pulling one hand back and pushing the other forward (Fig. 6D)"};
+    if (!ht.pass) {
+      std::snprintf(buf, sizeof(buf), "the hands' x difference and the bar's yaw rate correlate at r = %.3f", turn_r);
+      ht.reason = hands_turn_.count() > 1 ? buf : "never latched: no lead to judge";
+    }
+    r->criteria.push_back(ht);
     if (resists_) {
       Criterion rs{"resets_in_d",
                    resets_ >= resets_min_,

@@ -50,6 +50,10 @@ struct LeaderSettings {
   double lead_p_share = 0.8;
   std::int64_t resets_min = 1;
   double resisted_peak_n = 30.0;
+  // §V-B, Fig. 6D: the leader turns the bar by pulling one hand back and pushing the other
+  // forward — the right hand's x minus the left's (torso frame) correlates with the bar's yaw
+  // rate at least this well.
+  double hands_turn_corr_min = 0.7;
   void Declare(Schema* k);
 };
 
@@ -81,7 +85,7 @@ class CarryTask final : public Task {
   InteractionLimits interaction_;
   bool leader_ = false;
   double follow_corr_ = 0.9, arc_radius_m_ = 1.5, arc_deg_ = 60.0, path_rms_m_ = 0.15;
-  double lead_p_share_ = 0.8, resisted_peak_n_ = 30.0;
+  double lead_p_share_ = 0.8, resisted_peak_n_ = 30.0, hands_turn_corr_min_ = 0.7;
   std::int64_t resets_min_ = 1;
   double rotate_force_corr_max_ = -0.7, translate_force_corr_min_ = 0.7;
   grading::CommonGrading common_;
