@@ -14,10 +14,15 @@ inline constexpr int kExitFail = 1;
 inline constexpr int kExitInput = 2;
 inline constexpr int kExitRuntime = 3;
 
-// Bad input from outside (file, key, value, model): one line naming the place; exit 2.
+std::string Printable(std::string_view text, std::size_t max_bytes);
+
+// Bad input from outside (file, key, value, model): one line naming the place; exit 2. The
+// message goes through Printable, so a file name or value with a control byte in it that a
+// message repeats without it (say a path with a newline) cannot break the line; text that was
+// already Printable is unchanged.
 class InputError : public std::runtime_error {
  public:
-  explicit InputError(const std::string& what) : std::runtime_error(what) {}
+  explicit InputError(const std::string& what) : std::runtime_error(Printable(what, std::string_view::npos)) {}
 };
 
 // Outside text (a key, a value, a CSV field) as an error message shows it: control bytes

@@ -154,7 +154,8 @@ Scenario LoadScenario(const std::string& path, const std::vector<std::string>& o
     }
     if (!found) {
       std::string tried;
-      for (const auto& c : candidates) tried += (tried.empty() ? "" : ", ") + c.lexically_normal().string();
+      // Printable: a path with a control byte in it must not break the one-line message.
+      for (const auto& c : candidates) tried += (tried.empty() ? "" : ", ") + Printable(c.lexically_normal().string());
       throw InputError(where_of("pilot") + ": pilot: no pilot file " + Quoted(s.pilot) + " (tried " + tried +
                        "; expected 'neutral' or a pilot YAML file)");
     }

@@ -223,6 +223,17 @@ TEST_F(ScenarioTest, AKeyOfAnotherTaskNamesTheTaskThatOwnsIt) {
   EXPECT_NO_THROW(LoadScenario("", {"world.scene=carry", "task=hrc_leader", "world.collaborator.mode=follow"}));
 }
 
+// A pilot path with a control byte in it (tools/fuzz found one with a newline) is named on one
+// line, in the quoted path and in every place tried.
+TEST_F(ScenarioTest, AMissingPilotWithAControlByteIsReportedOnOneLine) {
+  for (const std::string& bad : {std::string("pilots/turn_\n_place.yaml"), std::string("pilots/a\rb.yaml")}) {
+    const std::string m = InputErrorOf([&] { LoadScenario(kShipped, {"pilot=" + bad}); });
+    EXPECT_THAT(m, HasSubstr("no pilot file"));
+    EXPECT_THAT(m, HasSubstr("tried"));
+    EXPECT_EQ(m.find_first_of("\n\r"), std::string::npos) << m;
+  }
+}
+
 TEST_F(ScenarioTest, ATaskInTheWrongSceneIsRefusedWhereTheSceneWasChosen) {
   const std::string m = LoadError(std::string(kHeader) + "task: box_slot\nworld:\n  scene: carry\n");
   EXPECT_THAT(m, StartsWith(At(5, "world.scene") + "task box_slot needs scene 'box', got 'carry'"));
