@@ -130,6 +130,8 @@ void LineUp::Declare(Schema* k, LineUp* b) {
   k->Enum("params.done_at", &b->done_at_, {"touch", "stance"});
   k->Bool("params.mind_reach", &b->mind_reach_);
   k->Number("params.max_turn_rate_rad_s", &b->max_turn_rate_rad_s_, 0.0, 10.0);
+  k->Number("params.side_turn_gain_m_per_rad", &b->side_turn_gain_m_per_rad_, 0.0, 1.0);
+  k->Number("params.max_side_offset_m", &b->max_side_offset_m_, 0.0, 0.15);
 }
 
 void LineUp::Start(const Observation& o) {
@@ -144,7 +146,16 @@ void LineUp::Start(const Observation& o) {
   const double turn = WrapAngle(PathHeading(o, lookahead_m_, pre_slot_m_, min_ahead_m_) - h);
   offset_m_ =
       std::abs(turn) <= turn_tol_rad_ ? 0.0 : std::clamp(-offset_gain_m_per_rad_ * turn, -max_offset_m_, max_offset_m_);
-  if (face_ != BoxFace::kBack) offset_m_ = 0.0;  // a side nudge goes through the centre
+  if (face_ != BoxFace::kBack) {
+    // A side nudge goes through the face's centre, or, with side_turn_gain set, off it so the
+    // push also turns the box toward the slot's heading: on the right face (pushing toward
+    // the box's left) a contact behind the centre turns it clockwise, and the stance's
+    // left-of-the-push offset is then toward the box's back; on the left face the signs both
+    // flip, so one formula serves both. A box caught at the mouth with a corner over a side
+    // wall is freed by that turn, and the stance moves back from the bay's walls.
+    const double rel = WrapAngle(BoxPushHeading(o) - o.slot.yaw_rad);
+    offset_m_ = std::clamp(side_turn_gain_m_per_rad_ * rel, -max_side_offset_m_, max_side_offset_m_);
+  }
   // Already on the stance line (only the distance to the face is off): no need to turn
   // away and back, square up and creep in.
   const double lateral = -std::sin(h) * (o.robot.x_m - o.box.x_m) + std::cos(h) * (o.robot.y_m - o.box.y_m);

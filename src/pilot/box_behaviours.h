@@ -98,6 +98,10 @@ class LineUp final : public Behaviour {
   // side (a sideways nudge); a side face is lined up on at its centre.
   std::string face_name_ = "back";
   BoxFace face_ = BoxFace::kBack;
+  // A side face's stance moves along the face by this much per radian of the box's heading
+  // off the slot's (0: at the face's centre), at most max_side_offset_m, so the nudge turns
+  // the box toward the slot's heading as it moves it.
+  double side_turn_gain_m_per_rad_ = 0.0, max_side_offset_m_ = 0.08;
   double done_gap_m_ = 0.03;
   std::string done_at_ = "touch";
   // Mind the torso's reach: π_y(P) puts the heading within k_y·π/3 of its offset (the

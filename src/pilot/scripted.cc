@@ -32,6 +32,7 @@ void DeclareUntil(Schema* k, const std::string& p, Until* u) {
   k->Number(p + ".box_gap_below_m", &u->box_gap_below_m, -1.0, 10.0);
   k->Number(p + ".box_gap_above_m", &u->box_gap_above_m, 0.0, 10.0);
   k->Number(p + ".box_clear_m", &u->box_clear_m, 0.0, 10.0);
+  k->Integer(p + ".jams_here_at_least", &u->jams_here_at_least, 1, 100);
   k->Number(p + ".box_seated_m", &u->box_seated_m, 0.0, 1.0);
   k->Number(p + ".box_seated_yaw_rad", &u->box_seated_yaw_rad, 0.0, 1.0);
   k->Number(p + ".box_seated_lateral_m", &u->box_seated_lateral_m, 0.0, 1.0);
@@ -164,7 +165,18 @@ const std::string& ScriptedPilot::phase_name() const {
   return PhaseLabel(phases_[phase_]);
 }
 
+int ScriptedPilot::JamCount(const Observation& obs) const {
+  const bool here = jam_streak_ > 0 && std::hypot(obs.box.x_m - jam_box_x_, obs.box.y_m - jam_box_y_) < kSameJamM;
+  return here ? jam_streak_ + 1 : 1;
+}
+
 void ScriptedPilot::StartPhase(int i, const Observation& obs) {
+  // Leaving a phase whose push jammed: the pilot remembers it.
+  if (phase_ >= 0 && !finished() && behaviours_[phase_]->Jammed()) {
+    jam_streak_ = JamCount(obs);
+    jam_box_x_ = obs.box.x_m;
+    jam_box_y_ = obs.box.y_m;
+  }
   phase_ = i;
   phase_start_s_ = obs.time_s;
   start_yaw_ = yaw_unwrapped_;
@@ -231,6 +243,8 @@ bool ScriptedPilot::Holds(const Until& u, const Observation& obs) const {
         [&] { return std::hypot(obs.box.x_m - box_start_x_, obs.box.y_m - box_start_y_) >= u.box_moved_m; });
   check(u.behaviour_done, [&] { return behaviours_[phase_]->Done(); });
   check(u.behaviour_jammed, [&] { return behaviours_[phase_]->Jammed(); });
+  check(u.jams_here_at_least >= 0,
+        [&] { return behaviours_[phase_]->Jammed() && JamCount(obs) >= u.jams_here_at_least; });
   return any && all;
 }
 

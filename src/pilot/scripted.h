@@ -15,6 +15,7 @@
 #ifndef DLMSIM_PILOT_SCRIPTED_H_
 #define DLMSIM_PILOT_SCRIPTED_H_
 
+#include <cstdint>
 #include <memory>
 #include <string>
 #include <vector>
@@ -53,6 +54,10 @@ struct Until {
   bool behaviour_done = false;         // the behaviour says its job is done (e.g. a push stroke ended)
   bool behaviour_jammed = false;       // the behaviour feels its push blocked (a push stroke's jam)
   double timeout_s = -1.0;             // ends the phase whatever the rest say
+  // With the behaviour jammed: this jam is at least the N-th in a row with the box where it was
+  // at the last one (within ScriptedPilot::kSameJamM) — the pilot remembers that the same
+  // push has already failed there.
+  std::int64_t jams_here_at_least = -1;
   // The box is caught at the bay's mouth on this side ("left" or "right" of the slot's axis;
   // empty: not asked): that side wall's open end is within caught_within_m of the box
   // (CaughtAtMouth; the bay as `bay_half_width_m` and `bay_mouth_m` give it, defaults those
@@ -130,7 +135,12 @@ class ScriptedPilot final : public Pilot {
  private:
   void StartPhase(int i, const Observation& obs);
   bool Holds(const Until& u, const Observation& obs) const;
+  // The jam this one would make in the pilot's count: the streak plus one if the box is
+  // where the last jam left it, else the first.
+  int JamCount(const Observation& obs) const;
   int NextPhase(const Observation& obs) const;  // −1: stay
+
+  static constexpr double kSameJamM = 0.03;  // a box that moved less than this is jammed "there" again
 
   PilotSpec spec_;
   PilotSettings settings_;
@@ -144,6 +154,10 @@ class ScriptedPilot final : public Pilot {
   double box_start_x_ = 0.0, box_start_y_ = 0.0;
   bool yaw_init_ = false;
   double box_moved_s_ = 0.0;  // last time the box was seen moving
+  // Jams remembered: how many pushes in a row ended jammed with the box in one place, and
+  // where it was at the last.
+  int jam_streak_ = 0;
+  double jam_box_x_ = 0.0, jam_box_y_ = 0.0;
   Mode want_s_ = Mode::kP, want_y_ = Mode::kP, want_a_ = Mode::kP;
   double want_since_s_[3] = {0.0, 0.0, 0.0};
   Intent held_;  // last intent (modes latch through the trigger latency)

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <numbers>
 #include <random>
+#include <tuple>
 
 #include <gtest/gtest.h>
 #include <yaml-cpp/yaml.h>
@@ -417,6 +418,30 @@ TEST(BoxBehaviourTest, LineUpTurnsTowardTheStanceNoFasterThanItsRate) {
   EXPECT_GT(quick.yaw_rad, 0.3);
   EXPECT_GT(limited.yaw_rad, 0.0);
   EXPECT_LT(limited.yaw_rad, 0.06);
+}
+
+TEST(BoxBehaviourTest, ASideNudgeStanceMovesAlongTheFaceToTurnTheBoxTowardTheSlot) {
+  // The box turned 0.2 rad counter-clockwise of the slot's heading, nudged on its right face
+  // (pushed toward its left). A contact behind the face's centre turns it clockwise, back
+  // toward the slot: with side_turn_gain 0.3 m/rad the stance is 6 cm toward the box's back
+  // face, so a robot standing square there is already on its stance line (done_at: stance
+  // holds at once); through the centre (gain 0) it is not, and at 0.5 m/rad the offset is
+  // capped at max_side_offset_m (0.08 m).
+  const double yaw = 0.2, h = yaw + kPi / 2.0;  // the right face's push heading
+  for (const auto& [gain, offset_m, done] : {std::tuple{0.3, 0.06, true}, std::tuple{0.0, 0.06, false},
+                                             std::tuple{0.5, 0.08, true}, std::tuple{0.5, 0.10, false}}) {
+    auto b = Make("line_up", "{face: right, standoff_m: 0.35, done_at: stance, side_turn_gain_m_per_rad: " +
+                                 std::to_string(gain) + "}");
+    Observation o = View(0.7, 0.0, yaw);
+    o.slot = {3.0, 0.0, 0.0};
+    // Behind the face by its depth and the standoff, offset_m to the left of the push, which
+    // is toward the box's back (its heading + π).
+    const double back = 0.15 + 0.35;
+    o.robot = {0.7 - back * std::cos(h) - offset_m * std::sin(h), -back * std::sin(h) + offset_m * std::cos(h), h};
+    EXPECT_LT(std::cos(yaw) * (o.robot.x_m - 0.7) + std::sin(yaw) * o.robot.y_m, 0.0);  // behind the box's centre
+    b->Start(o);
+    EXPECT_EQ(b->Done(), done) << "gain " << gain << ", offset " << offset_m;
+  }
 }
 
 TEST(BoxBehaviourTest, ParametersAreChecked) {

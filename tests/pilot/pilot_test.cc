@@ -115,6 +115,51 @@ TEST_F(PilotFileTest, PhasesLoopUntilABranchLeaves) {
   EXPECT_EQ(seen, "abababac");
 }
 
+// The pilot remembers its jams: a push that stalls a second time with the box where the
+// first stall left it takes the `jams_here_at_least: 2` branch; a box that moved 5 cm in
+// between starts the count again, so the push is tried once more.
+TEST_F(PilotFileTest, ASecondJamInThePlaceOfTheFirstTakesTheJamsHereBranch) {
+  const std::string file =
+      "phases:\n"
+      "  - name: push\n"
+      "    behaviour: push_stroke\n"
+      "    modes: {s: D}\n"
+      "    params: {stall_pitch_rad: 0.2, stall_s: 0.3, stuck_s: 0}\n"
+      "    branches:\n"
+      "      - {when: {jams_here_at_least: 2}, next: other_way}\n"
+      "      - {when: {behaviour_jammed: true}, next: back}\n"
+      "    until: {behaviour_done: true}\n"
+      "  - {name: back, behaviour: hold, until: {elapsed_s: 0.5}, next: push}\n"
+      "  - {name: other_way, behaviour: hold}\n";
+  for (const double moved_m : {0.0, 0.05}) {
+    ScriptedPilot pilot(LoadPilotFile(Write(file)), PilotSettings{}, 1);
+    // The robot pitched 0.25 rad on a box that does not move, both hands on its back face.
+    Observation o;
+    o.box = {0.7, 0.0, 0.0};
+    o.box_half_x_m = 0.2;
+    o.box_half_y_m = 0.15;
+    o.slot = {3.0, 0.0, 0.0};
+    o.robot_pitch_rad = 0.25;
+    o.hand_m[0] = {0.48, 0.1, 0.25};
+    o.hand_m[1] = {0.48, -0.1, 0.25};
+    Intent in;
+    std::string seen;
+    for (int i = 0; i <= 3000; ++i) {
+      o.time_s = 0.001 * i;
+      if (pilot.phase_name() == "back") o.box.x_m = 0.7 + moved_m;  // moved (or not) in between
+      pilot.Act(o, &in);
+      if (seen.empty() || seen.substr(seen.rfind(' ') + 1) != pilot.phase_name()) seen += " " + pilot.phase_name();
+    }
+    if (moved_m == 0.0) {
+      EXPECT_EQ(seen, " push back push other_way");
+    } else {
+      EXPECT_EQ(seen, " push back push back push other_way") << "moved " << moved_m;
+    }
+  }
+  EXPECT_THAT(Error("phases:\n  - behaviour: hold\n    until: {jams_here_at_least: 0}\n"),
+              HasSubstr("jams_here_at_least"));
+}
+
 TEST_F(PilotFileTest, ParametersAreCheckedWithTheirLines) {
   EXPECT_THAT(Error("phases:\n  - behaviour: lean\n    params:\n      tilt: 0.1\n"),
               HasSubstr(":4: unknown parameter 'tilt'"));
