@@ -1,14 +1,16 @@
 # EXPERIMENTAL, used by no scenario: the one-long-push pilot of issue 17 (work in progress).
-# Measured at the six box_slot scenarios, seed 3 (docs/slotting_notes.md, session 7), with the
-# rubber hands' friction 0.7 (the model still has 0.3): 5 of 6 seated noiseless (d1 at 5, 7.5,
-# 10.5 kg in 108.7, 68.2, 57.9 s; d2 at 7.5, 10.5 kg in 145.8, 164.6 s; d2 5 kg falls in a side
-# nudge, its wheel against the bay's side wall), 6 of 6 with the seed sweeps' variability, no
-# fall (d2 in 154–195 s with 8–9 strokes: far from issue 17's targets there); over seeds 1–5
-# with the variability 23 of 30, d1 15 of 15, d2 8 of 15, every failure a fall.
-# pilots/box_slot.yaml stays the stroke pilot.
+# Over the seed sweep (scenarios/batches/slot_seeds.yaml: the six box_slot scenarios × seeds
+# 1–10, the human variability on) at the model's hand friction 0.3: 58 of 60 seated
+# (docs/slotting_notes.md, session 8) — d1 30/30 (5 kg 64–70 s, 7.5 kg 80–103 s, 10.5 kg
+# 50–158 s, median 52 s, 3–9 strokes), d2 28/30 (5 and 7.5 kg 71–222 s, 10.5 kg 8/10 in
+# 80–260 s, median 168 s); both failures falls. The shipped stroke pilot (pilots/box_slot.yaml)
+# seats 60 of 60 in 83–264 s, so it stays the scenarios' pilot until this one seats every
+# run of the CI's 10.5 kg sweep. With the rubber hands' friction 0.7 (session 7, before the
+# session-8 changes): 23 of 30 over seeds 1–5.
 # Try it with
-#   build/dlmsim batch scenarios/box_slot_d[12]_*.yaml --set pilot=pilots/box_slot_push.yaml \
-#     --set world.robot.hand_friction=0.7 --jobs 1 --out DIR
+#   build/dlmsim batch scenarios/batches/slot_seeds.yaml --set pilot=pilots/box_slot_push.yaml \
+#     --jobs 2 --out DIR && tools/slot_metrics DIR
+# (add --set world.robot.hand_friction=0.7 for the rubber hand).
 #
 # Box slotting (paper §V-A, Fig. 5) as the paper's pilot did it: line up in π_s(P), then one
 # long push in π_s(D) that steers the box onto the bay's axis, and a final push only when the
@@ -65,10 +67,18 @@
 #
 # Recoveries, from what the pilot sees and feels (kept from the stroke pilot, see
 # docs/slotting_notes.md and docs/stuck_box_notes.md): a box caught on a side wall's open end
-# at the bay's mouth (box_caught) or heading beside the bay (box_beside_mouth) is nudged from
-# that side (a quarter turn in π_y(D) there and back, Eq. 12 on each D→P); a box jammed far
-# from the bay (the stuck box, Fig. 7) is probed with one hand and, felt held on one side,
-# nudged off the obstacle.
+# at the bay's mouth (box_caught) is first pushed again from behind — the pilot backs off and
+# lines up afresh, which frees a light box — and only when a push jams a second time with the
+# box where the first left it (jams_here_at_least: 2, the pilot remembers) is it nudged from
+# that side: a quarter turn in π_y(D) there and back, Eq. 12 on each D→P, the stance moved
+# along the side face so the nudge also turns the box toward the slot (side_turn_gain). A box
+# heading beside the bay (box_beside_mouth) is nudged from that side at once. The side
+# nudges' wheels stand near the bay's walls; a wheel against a wall climbs it and throws the
+# robot over (docs/slotting_notes.md, session 8), so the fewer nudges the better. A box jammed
+# far from the bay (the stuck box, Fig. 7) is probed with one hand and, felt held on one side,
+# nudged off the obstacle. The eases after a caught or beside push hand over to π_s(P) below
+# 0.8 m/s: an upright robot rolled back from the box at a steady 0.6–0.7 m/s in π_s(D), which
+# does not brake it, 2.4–2.7 m to the 4 s timeout.
 name: box_slot
 settings: {reaction_delay_s: 0.15, balance: {pitch_omega_n: 8}}
 phases:
@@ -77,7 +87,7 @@ phases:
     modes: {s: P, y: P, a: P}
     params: {hand_spread_m: -0.09, hand_down_m: 0.55, max_offset_m: 0.05, offset_gain_m_per_rad: 0.5,
              turn_tol_rad: 0.03, lookahead_m: 1.5, steer_lead: 1.0, tol_m: 0.02, align_tol_rad: 0.02,
-             pre_slot_m: 0.5, min_ahead_m: 0.3, max_turn_rate_rad_s: 1.0}
+             pre_slot_m: 0.5, min_ahead_m: 0.3, max_turn_rate_rad_s: 1.0, mind_reach: true}
     branches:
       - {when: {box_seated_m: 0.012, box_seated_lateral_m: 0.04, box_seated_yaw_rad: 0.05, box_still_s: 0.5}, next: done}
     until: {box_gap_below_m: 0.03, timeout_s: 25}
@@ -98,8 +108,8 @@ phases:
              align_check_m: 1.0, align_mouth_m: 0.3, align_yaw_rad: 0.1, align_lateral_m: 0.08}
     branches:
       - {when: {box_seated_m: 0.012, box_seated_lateral_m: 0.04, box_seated_yaw_rad: 0.05, box_still_s: 0.2}, next: seated_ease}
-      - {when: {behaviour_jammed: true, box_caught: right, caught_within_m: 0.015}, next: caught_right_ease}
-      - {when: {behaviour_jammed: true, box_caught: left, caught_within_m: 0.015}, next: caught_left_ease}
+      - {when: {jams_here_at_least: 2, box_caught: right, caught_within_m: 0.015}, next: caught_right_ease}
+      - {when: {jams_here_at_least: 2, box_caught: left, caught_within_m: 0.015}, next: caught_left_ease}
       - {when: {behaviour_jammed: true, box_off_seat_m: 0.8}, next: probe_right}
       - {when: {behaviour_jammed: true}, next: stop}
       - {when: {behaviour_done: true, box_beside_mouth: right}, next: beside_right_ease}
@@ -239,7 +249,7 @@ phases:
     behaviour: back_off
     modes: {s: D}
     params: {ease_s: 0.6, retract_s: 0.5, retract: 0.9, speed_m_s: 0.0, hand_spread_m: -0.09, hand_down_m: 0.55}
-    until: {elapsed_s: 1.1, pitch_below_rad: 0.035, speed_below: 0.6, force_below_n: 15, box_gap_above_m: 0.03, timeout_s: 4}
+    until: {elapsed_s: 1.1, pitch_below_rad: 0.035, speed_below: 0.8, force_below_n: 15, box_gap_above_m: 0.03, timeout_s: 4}
   - name: caught_right_back
     behaviour: back_off
     modes: {s: P}
@@ -257,7 +267,7 @@ phases:
   - name: caught_right_line_up
     behaviour: line_up
     modes: {s: P, y: P, a: P}
-    params: {hand_spread_m: -0.09, hand_down_m: 0.55, face: right, standoff_m: 0.5, turn_tol_rad: 0.03, steer_lead: 0.3, yaw_gain_per_s: 1.0,
+    params: {hand_spread_m: -0.09, hand_down_m: 0.55, face: right, standoff_m: 0.5, turn_tol_rad: 0.03, steer_lead: 0.3, yaw_gain_per_s: 1.0, side_turn_gain_m_per_rad: 0.3,
              tol_m: 0.02, align_tol_rad: 0.1, done_gap_m: 0.03, mind_reach: true}
     until: {behaviour_done: true, timeout_s: 40}
   - name: caught_right_nudge
@@ -291,7 +301,7 @@ phases:
     behaviour: back_off
     modes: {s: D}
     params: {ease_s: 0.6, retract_s: 0.5, retract: 0.9, speed_m_s: 0.0, hand_spread_m: -0.09, hand_down_m: 0.55}
-    until: {elapsed_s: 1.1, pitch_below_rad: 0.035, speed_below: 0.6, force_below_n: 15, box_gap_above_m: 0.03, timeout_s: 4}
+    until: {elapsed_s: 1.1, pitch_below_rad: 0.035, speed_below: 0.8, force_below_n: 15, box_gap_above_m: 0.03, timeout_s: 4}
   - name: caught_left_back
     behaviour: back_off
     modes: {s: P}
@@ -309,7 +319,7 @@ phases:
   - name: caught_left_line_up
     behaviour: line_up
     modes: {s: P, y: P, a: P}
-    params: {hand_spread_m: -0.09, hand_down_m: 0.55, face: left, standoff_m: 0.5, turn_tol_rad: 0.03, steer_lead: 0.3, yaw_gain_per_s: 1.0,
+    params: {hand_spread_m: -0.09, hand_down_m: 0.55, face: left, standoff_m: 0.5, turn_tol_rad: 0.03, steer_lead: 0.3, yaw_gain_per_s: 1.0, side_turn_gain_m_per_rad: 0.3,
              tol_m: 0.02, align_tol_rad: 0.1, done_gap_m: 0.03, mind_reach: true}
     until: {behaviour_done: true, timeout_s: 40}
   - name: caught_left_nudge
@@ -343,7 +353,7 @@ phases:
     behaviour: back_off
     modes: {s: D}
     params: {ease_s: 0.6, retract_s: 0.5, retract: 0.9, speed_m_s: 0.0, hand_spread_m: -0.09, hand_down_m: 0.55}
-    until: {elapsed_s: 1.1, pitch_below_rad: 0.035, speed_below: 0.6, force_below_n: 15, box_gap_above_m: 0.03, timeout_s: 4}
+    until: {elapsed_s: 1.1, pitch_below_rad: 0.035, speed_below: 0.8, force_below_n: 15, box_gap_above_m: 0.03, timeout_s: 4}
   - name: beside_right_back
     behaviour: back_off
     modes: {s: P}
@@ -395,7 +405,7 @@ phases:
     behaviour: back_off
     modes: {s: D}
     params: {ease_s: 0.6, retract_s: 0.5, retract: 0.9, speed_m_s: 0.0, hand_spread_m: -0.09, hand_down_m: 0.55}
-    until: {elapsed_s: 1.1, pitch_below_rad: 0.035, speed_below: 0.6, force_below_n: 15, box_gap_above_m: 0.03, timeout_s: 4}
+    until: {elapsed_s: 1.1, pitch_below_rad: 0.035, speed_below: 0.8, force_below_n: 15, box_gap_above_m: 0.03, timeout_s: 4}
   - name: beside_left_back
     behaviour: back_off
     modes: {s: P}
