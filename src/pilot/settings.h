@@ -12,12 +12,13 @@
 namespace dlmsim::pilot {
 
 // The operator's variability (docs/pilot_variability.md): quiet-stance postural sway and
-// motor noise, seeded, so each seed is a different run. Off by default (the shipped pilot
-// files' tests pin noiseless runs); the seed sweeps switch it on with the values given there.
+// motor noise, seeded, so each seed is a different run. On by default at human levels, as a
+// person on the HMI is never still; the built-in `neutral` pilot ("no operator") and a
+// scenario or pilot file that sets them to 0 are noiseless.
 struct PilotSettings {
   double reaction_delay_s = 0.15;  // what the pilot sees is this old
-  double motor_noise_rad = 0.0;    // std of the lean/yaw target noise (low-passed at 2 Hz)
-  double sway_rad = 0.0;           // peak of the natural postural sway added to the lean
+  double motor_noise_rad = 0.002;  // std of the lean/yaw target noise (low-passed at 2 Hz)
+  double sway_rad = 0.01;          // peak of the natural postural sway added to the lean
   double sway_hz = 0.25;           // its centre frequency
   double trigger_latency_s = 0.1;  // from deciding on a mode to the trigger changing
   double gain = 1.0;               // scales the behaviours' feedback gains (how assertive)

@@ -182,8 +182,10 @@ TEST_F(PilotFileTest, ParametersAreCheckedWithTheirLines) {
 }
 
 TEST_F(PilotFileTest, PhasesEndOnTheirConditionsAndTriggersWaitForTheLatency) {
+  // A still operator (no sway or motor noise, which are on by default), so the lean is the
+  // behaviour's to the bit.
   auto pilot = Scripted(
-      "settings: {trigger_latency_s: 0.1, reaction_delay_s: 0}\n"
+      "settings: {trigger_latency_s: 0.1, reaction_delay_s: 0, motor_noise_rad: 0, sway_rad: 0}\n"
       "phases:\n"
       "  - behaviour: hold\n    modes: {s: P}\n    until: {elapsed_s: 1}\n"
       "  - behaviour: lean\n    modes: {s: D}\n    params: {lean_rad: 0.05, ramp_s: 0, adapt_per_s: 0}\n");
