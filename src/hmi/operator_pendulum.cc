@@ -30,7 +30,10 @@ OperatorPendulum::OperatorPendulum(const std::string& model_path, const HmiLimit
   yaw_act_ = Require(m, mjOBJ_ACTUATOR, "yaw_moment", model_path);
   body_id_ = Require(m, mjOBJ_BODY, "operator", model_path);
   yaw_body_id_ = Require(m, mjOBJ_BODY, "hmi_yaw", model_path);
-  yaw_moment_sensor_ = m->sensor_adr[Require(m, mjOBJ_SENSOR, "hmi_yaw_moment", model_path)];
+  // The force plate (the model's actuatorfrc sensor on yaw_moment) is actuator_force itself:
+  // Measure reads that, and qpos/qvel for the joints, so MuJoCo's sensor stages (a sixteenth
+  // of this small model's step) are skipped.
+  model_->opt.disableflags |= mjDSBL_SENSOR;
   // The yaw hard stop must be the HMI's range.
   if (std::abs(m->jnt_range[2 * yaw + 1] - limits.yaw_range_rad) > 1e-9 ||
       std::abs(m->jnt_range[2 * yaw] + limits.yaw_range_rad) > 1e-9) {
@@ -81,7 +84,7 @@ void OperatorPendulum::Measure(HmiSample* out) const {
   out->phi_h_rad = std::clamp(d->qpos[yaw_qpos_], -limits_.yaw_range_rad, limits_.yaw_range_rad);
   out->dphi_h_rad_s = d->qvel[yaw_qvel_];
   // Force plate: the yaw moment the operator applies through their feet.
-  out->mz_h_nm = d->sensordata[yaw_moment_sensor_];
+  out->mz_h_nm = d->actuator_force[yaw_act_];
 }
 
 }  // namespace dlmsim::hmi
