@@ -238,50 +238,54 @@ void RobotModel::MassProperties(const std::vector<double>& q, double* mass, Eige
   *inertia_about_origin = inertia;
 }
 
-const RobotModel::ChainPoseArray& RobotModel::ChainPoses(int side, const std::array<double, kArmJoints>& q) const {
+const RobotModel::ChainCache& RobotModel::ChainPoses(int side, const std::array<double, kArmJoints>& q) const {
   ArmChainCache& arm = chain_cache_[side];
   for (const int i : {arm.newest, 1 - arm.newest}) {
     if (arm.slot[i].valid && arm.slot[i].q == q) {
       arm.newest = i;
-      return arm.slot[i].poses;
+      return arm.slot[i];
     }
   }
   arm.newest = 1 - arm.newest;  // the older slot takes the new angles
   ChainCache& cache = arm.slot[arm.newest];
   const ArmChain& chain = arms_[side];
-  Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
-  for (int k = 0; k < kArmJoints; ++k) {
-    t = t * chain.fixed[k];
-    t.rotate(Eigen::AngleAxisd(q[k], chain.axis[k]));
-    cache.poses[k] = t;
+  // Rotation and translation apart: Eigen multiplies two Isometry3d as 4×4 matrices, a
+  // quarter of them products with the constant last row (the same numbers, a third more work).
+  Eigen::Matrix3d r = Eigen::Matrix3d::Identity();
+  Eigen::Vector3d p = Eigen::Vector3d::Zero();
+  for (int k = 0; k <= kArmJoints; ++k) {
+    p = r * chain.fixed[k].translation() + p;
+    r = r * chain.fixed[k].linear();
+    if (k < kArmJoints) r = r * Eigen::AngleAxisd(q[k], chain.axis[k]).toRotationMatrix();
+    cache.poses[k].linear() = r;
+    cache.poses[k].translation() = p;
+    if (k < kArmJoints) cache.segment_com[k] = cache.poses[k] * chain.segment_com[k];
   }
-  cache.poses[kArmJoints] = t * chain.fixed[kArmJoints];
   cache.q = q;
   cache.valid = true;
-  return cache.poses;
+  return cache;
 }
 
 Eigen::Vector3d RobotModel::BodyCom(const std::array<ArmVectorType, kArms>& arm_q) const {
   double mass = fixed_mass_;
   Eigen::Vector3d moment = fixed_moment_;
   for (int side = 0; side < kArms; ++side) {
-    const ChainPoseArray& p = ChainPoses(side, arm_q[side]);
+    const ChainCache& c = ChainPoses(side, arm_q[side]);
     const ArmChain& chain = arms_[side];
     for (int k = 0; k < kArmJoints; ++k) {
       mass += chain.segment_mass[k];
-      moment += chain.segment_mass[k] * (root_to_torso_ * (p[k] * chain.segment_com[k]) - axle_);
+      moment += chain.segment_mass[k] * (root_to_torso_ * c.segment_com[k] - axle_);
     }
   }
   return moment / mass;
 }
 
 Eigen::Vector3d RobotModel::HandPosition(int side, const std::array<double, kArmJoints>& q) const {
-  const ChainPoseArray& p = ChainPoses(side, q);
-  return p[kArmJoints].translation();
+  return ChainPoses(side, q).poses[kArmJoints].translation();
 }
 
 Eigen::Matrix<double, 3, kArmJoints> RobotModel::HandJacobian(int side, const std::array<double, kArmJoints>& q) const {
-  const ChainPoseArray& p = ChainPoses(side, q);
+  const ChainPoseArray& p = ChainPoses(side, q).poses;
   const Eigen::Vector3d hand = p[kArmJoints].translation();
   Eigen::Matrix<double, 3, kArmJoints> j;
   for (int k = 0; k < kArmJoints; ++k) {
@@ -293,14 +297,15 @@ Eigen::Matrix<double, 3, kArmJoints> RobotModel::HandJacobian(int side, const st
 
 std::array<double, kArmJoints> RobotModel::ArmGravity(int side, const std::array<double, kArmJoints>& q,
                                                       const Eigen::Vector3d& gravity_torso) const {
-  const ChainPoseArray& p = ChainPoses(side, q);
+  const ChainCache& c = ChainPoses(side, q);
+  const ChainPoseArray& p = c.poses;
   const ArmChain& chain = arms_[side];
   std::array<double, kArmJoints> tau{};
   double carried_mass = 0.0;
   Eigen::Vector3d carried_moment = Eigen::Vector3d::Zero();
   for (int k = kArmJoints - 1; k >= 0; --k) {
     carried_mass += chain.segment_mass[k];
-    carried_moment += chain.segment_mass[k] * (p[k] * chain.segment_com[k]);
+    carried_moment += chain.segment_mass[k] * c.segment_com[k];
     const Eigen::Vector3d com = carried_moment / carried_mass;
     const Eigen::Vector3d axis = p[k].linear() * chain.axis[k];
     // Torque the motor must supply to cancel gravity's moment about the joint axis.

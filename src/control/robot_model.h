@@ -108,12 +108,15 @@ class RobotModel {
   // over, and they share one computation. (So a RobotModel is not for two threads at once:
   // each controller has its own.)
   using ChainPoseArray = std::array<Eigen::Isometry3d, kArmJoints + 1>;
-  const ChainPoseArray& ChainPoses(int side, const std::array<double, kArmJoints>& q) const;
   struct ChainCache {
     bool valid = false;
     std::array<double, kArmJoints> q{};
     ChainPoseArray poses;
+    // Each segment's CoM (ArmChain::segment_com) in the torso frame: the body CoM and the
+    // arm's gravity torques both sum them.
+    std::array<Eigen::Vector3d, kArmJoints> segment_com;
   };
+  const ChainCache& ChainPoses(int side, const std::array<double, kArmJoints>& q) const;
   struct ArmChainCache {
     std::array<ChainCache, 2> slot;
     int newest = 0;
