@@ -198,7 +198,7 @@ void Simulation::Step() {
                             hmi_.applied_moment_nm(), world::RobotTruePose(d, plant_->index())};
   task_->Observe(v);
   common_.Observe(v, dt_s_);
-  if (step_ % log_every_ == 0) Record();
+  if (step_ % log_every_ == 0) Record(v.robot_pose);
   if (step_ % state_every_ == 0) RecordState();
 }
 
@@ -291,13 +291,12 @@ void Simulation::RecordState() {
   state_log_.Record(plant_->model(), plant_->data(), overlay);
 }
 
-void Simulation::Record() {
-  const mjData* d = plant_->data();
+void Simulation::Record(const world::TruePose& pose) {
   LogSources src;
   src.m = plant_->model();
-  src.d = d;
+  src.d = plant_->data();
   src.scene = &scene_;
-  src.pose = world::RobotTruePose(d, plant_->index());
+  src.pose = pose;
   src.c = &controller_->status();
   src.op = &operator_sample_;
   src.haptic_force_n = hmi_.applied_force_n();

@@ -139,7 +139,7 @@ class Simulation {
   double time_s() const { return plant_->time_s(); }
 
  private:
-  void Record();
+  void Record(const world::TruePose& pose);  // pose: the robot base after this step
   void RecordState();
   // The reason the run cannot go on, or nullptr when the state is healthy.
   const char* CheckHealth() const;
