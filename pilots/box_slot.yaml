@@ -71,6 +71,8 @@ phases:
     params: {hand_spread_m: -0.09, hand_down_m: 0.55, max_offset_m: 0.05, offset_gain_m_per_rad: 0.5,
              turn_tol_rad: 0.03, lookahead_m: 1.5, steer_lead: 1.0, tol_m: 0.02, align_tol_rad: 0.02,
              pre_slot_m: 0.5, min_ahead_m: 0.3, max_turn_rate_rad_s: 1.0}
+    branches:
+      - {when: {face_off_centre_deg: 80}, next: face_turn}
     until: {box_gap_below_m: 0.03, timeout_s: 25}
   - name: push
     behaviour: push_stroke
@@ -420,3 +422,18 @@ phases:
     until: {box_gap_above_m: 0.3}
   - name: rest
     behaviour: hold
+  # A push that needs the robot to face beyond π_y(P)'s reach (the box's push heading more
+  # than 80° from the torso-square heading; the reach is k_y·60° = 90°): turn round in
+  # π_y(D) to face it, stop with D→P (Eq. 12 re-centres the reach on the new heading), and
+  # line up again (paper §V-A: yaw position control most of the time, "except when rotating
+  # the robot's body beyond the teleoperator's limited workspace").
+  - name: face_turn
+    behaviour: turn
+    modes: {y: D}
+    params: {to: box_face, rate_rad_s: 0.6, brake_rad_s2: 0.5, done_tol_deg: 8, done_rate_rad_s: 1.0}
+    until: {behaviour_done: true, timeout_s: 20}
+  - name: face_settle
+    behaviour: hold
+    modes: {y: P}
+    until: {elapsed_s: 1.0}
+    next: approach

@@ -89,6 +89,7 @@ phases:
              turn_tol_rad: 0.03, lookahead_m: 1.5, steer_lead: 1.0, tol_m: 0.02, align_tol_rad: 0.02,
              pre_slot_m: 0.5, min_ahead_m: 0.3, max_turn_rate_rad_s: 1.0, mind_reach: true}
     branches:
+      - {when: {face_off_centre_deg: 80}, next: face_turn}
       - {when: {box_seated_m: 0.012, box_seated_lateral_m: 0.04, box_seated_yaw_rad: 0.05, box_still_s: 0.5}, next: done}
     until: {box_gap_below_m: 0.03, timeout_s: 25}
   - name: push
@@ -453,3 +454,18 @@ phases:
     modes: {y: P}
     until: {elapsed_s: 1.5}
     next: back_off
+  # A push that needs the robot to face beyond π_y(P)'s reach (the box's push heading more
+  # than 80° from the torso-square heading; the reach is k_y·60° = 90°): turn round in
+  # π_y(D) to face it, stop with D→P (Eq. 12 re-centres the reach on the new heading), and
+  # line up again (paper §V-A: yaw position control most of the time, "except when rotating
+  # the robot's body beyond the teleoperator's limited workspace").
+  - name: face_turn
+    behaviour: turn
+    modes: {y: D}
+    params: {to: box_face, rate_rad_s: 0.6, brake_rad_s2: 0.5, done_tol_deg: 8, done_rate_rad_s: 1.0}
+    until: {behaviour_done: true, timeout_s: 20}
+  - name: face_settle
+    behaviour: hold
+    modes: {y: P}
+    until: {elapsed_s: 1.0}
+    next: approach

@@ -5,10 +5,12 @@
 #include <functional>
 #include <numbers>
 #include <set>
+#include <string>
 
 #include "core/error.h"
 #include "core/schema.h"
 #include "pilot/box_behaviours.h"
+#include "pilot/box_plan.h"
 #include "pilot/carry_behaviours.h"
 #include "pilot/steering.h"
 
@@ -107,34 +109,50 @@ class YawTo final : public Behaviour {
 
 // Spins the robot in place with π_y(D) (angular acceleration ∝ φ_H, Eq. 8): speeds up to a
 // cruise rate, then brakes so the rate is near zero when the turn is done. Closed loop on
-// the robot's observed heading and yaw rate, so it copes with the reaction delay.
+// the robot's observed heading and yaw rate, so it copes with the reaction delay. The turn
+// is a fixed angle, or (to: box_face) whatever brings the robot to face the box's push
+// heading as it sees it when the turn begins — a turn beyond π_y(P)'s reach (Fig. 5C).
 class Turn final : public Behaviour {
  public:
   static void Declare(Schema* k, Turn* b) {
     k->Number("params.angle_deg", &b->angle_deg_, -3600.0, 3600.0);
+    k->Enum("params.to", &b->to_, {"angle", "box_face"});
     k->Number("params.rate_rad_s", &b->rate_, 0.1, 6.0);
     k->Number("params.brake_rad_s2", &b->brake_, 0.1, 20.0);
     k->Number("params.gain", &b->gain_, 0.01, 2.0);
     k->Number("params.max_yaw_rad", &b->max_yaw_, 0.0, kYawLimitRad);
+    k->Number("params.done_tol_deg", &b->done_tol_deg_, 0.1, 90.0);
+    k->Number("params.done_rate_rad_s", &b->done_rate_rad_s_, 0.01, 6.0);
   }
   void Start(const Observation& o) override {
     last_ = o.robot.yaw_rad;
     turned_ = 0.0;
+    target_rad_ =
+        to_ == "box_face" ? WrapAngle(BoxPushHeading(o) - o.robot.yaw_rad) : angle_deg_ * std::numbers::pi / 180.0;
+    done_ = false;
   }
   void Act(const Observation& o, double, Intent* in) override {
     turned_ += WrapAngle(o.robot.yaw_rad - last_);
     last_ = o.robot.yaw_rad;
-    const double target = angle_deg_ * std::numbers::pi / 180.0;
-    const double rem = target - turned_;
+    const double rem = target_rad_ - turned_;
     // Rate that can still be braked to zero over the remaining angle.
     const double rate = std::copysign(std::min(rate_, std::sqrt(2.0 * brake_ * std::abs(rem))), rem);
     in->lean_rad = 0.0;
     in->yaw_rad = std::clamp(gain_ * (rate - o.robot_yaw_rate_rad_s), -max_yaw_, max_yaw_);
+    done_ =
+        std::abs(rem) * 180.0 / std::numbers::pi < done_tol_deg_ && std::abs(o.robot_yaw_rate_rad_s) < done_rate_rad_s_;
   }
+  // Within done_tol_deg of the target, turning slower than done_rate_rad_s: time for the D→P
+  // switch, which stops the turn where it is (Eq. 12). Braking to a stop in π_y(D) itself,
+  // through the reaction delay, overshoots and swings about the target.
+  bool Done() const override { return done_; }
 
  private:
-  double angle_deg_ = 360.0, rate_ = 2.0, brake_ = 2.0, gain_ = 0.12, max_yaw_ = 0.6;
-  double last_ = 0.0, turned_ = 0.0;
+  double angle_deg_ = 360.0, rate_ = 2.0, brake_ = 2.0, gain_ = 0.12, max_yaw_ = 0.6, done_tol_deg_ = 3.0,
+         done_rate_rad_s_ = 0.1;
+  std::string to_ = "angle";
+  double last_ = 0.0, turned_ = 0.0, target_rad_ = 0.0;
+  bool done_ = false;
 };
 
 // Drives to a point in π_s(P)/π_y(P): steers by turning the torso (the heading follows

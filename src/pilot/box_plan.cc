@@ -32,6 +32,9 @@ double PathHeading(const Observation& o, double lookahead_m, double pre_slot_m, 
 
 namespace {
 
+// How far beyond the pushed face's edge a hand past its plane may be and still press on it.
+constexpr double kLateralMarginM = 0.1;
+
 // The pushed face: the box's back face along its push heading.
 void PushedFace(const Observation& o, double* cx, double* cy, double* nx, double* ny) {
   const double h = BoxPushHeading(o);
@@ -56,8 +59,21 @@ double AlongFace(double x, double y, double cx, double cy, double nx, double ny)
 double HandGap(const Observation& o) {
   double cx, cy, nx, ny;
   PushedFace(o, &cx, &cy, &nx, &ny);
+  const double c = std::cos(o.box.yaw_rad), s = std::sin(o.box.yaw_rad);
   double gap = 1e9;
-  for (const auto& hand : o.hand_m) gap = std::min(gap, (cx - hand[0]) * nx + (cy - hand[1]) * ny);
+  for (const auto& hand : o.hand_m) {
+    double g = (cx - hand[0]) * nx + (cy - hand[1]) * ny;
+    // The plane's distance is the hand's only in front of the face (a hand slid round a
+    // corner included, kLateralMarginM) and short of the box's far side; a hand elsewhere —
+    // the robot beside or beyond the box, facing the push before it has gone round — is as
+    // far from the box as its footprint says.
+    if (std::abs(AlongFace(hand[0], hand[1], cx, cy, nx, ny)) > o.box_half_y_m + kLateralMarginM ||
+        g < -2.0 * o.box_half_x_m) {
+      const double dx = hand[0] - o.box.x_m, dy = hand[1] - o.box.y_m;
+      g = FootprintDistance(o, c * dx + s * dy, -s * dx + c * dy);
+    }
+    gap = std::min(gap, g);
+  }
   return gap;
 }
 

@@ -31,6 +31,8 @@ SlotView BoxInSlotFrame(const Observation& o);
 double PathHeading(const Observation& o, double lookahead_m, double pre_slot_m = 0.0, double min_ahead_m = 0.15);
 
 // Distance from the nearer robot hand to the pushed face's plane (negative: pressing in), m.
+// A hand past that plane but not in front of the face (beside or beyond the box) counts
+// its distance to the box's footprint instead.
 double HandGap(const Observation& o);
 
 // Distance from the nearer robot hand to the box's footprint, whichever face is nearest

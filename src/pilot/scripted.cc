@@ -40,6 +40,8 @@ void DeclareUntil(Schema* k, const std::string& p, Until* u) {
   k->Number(p + ".moment_above_nm", &u->moment_above_nm, 0.0, 1e3);
   k->Number(p + ".box_moved_m", &u->box_moved_m, 0.0, 1e3);
   k->Number(p + ".box_off_seat_m", &u->box_off_seat_m, 0.0, 1e3);
+  k->Number(p + ".face_off_centre_deg", &u->face_off_centre_deg, 0.0, 180.0);
+  k->Number(p + ".k_y", &u->k_y, 0.1, 10.0);
   k->Enum(p + ".box_caught", &u->box_caught, {"left", "right"});
   k->Number(p + ".caught_within_m", &u->caught_within_m, 0.0, 1.0);
   k->Number(p + ".bay_half_width_m", &u->bay.half_width_m, 0.0, 5.0);
@@ -232,6 +234,10 @@ bool ScriptedPilot::Holds(const Until& u, const Observation& obs) const {
   check(u.box_off_seat_m >= 0.0, [&] {
     const SlotView v = BoxInSlotFrame(obs);
     return std::hypot(v.along_m, v.lateral_m) > u.box_off_seat_m;
+  });
+  check(u.face_off_centre_deg >= 0.0, [&] {
+    const double centre = obs.robot.yaw_rad - u.k_y * obs.self.phi_h_rad;
+    return std::abs(WrapAngle(BoxPushHeading(obs) - centre)) * 180.0 / std::numbers::pi > u.face_off_centre_deg;
   });
   check(u.box_caught_side != 0, [&] { return CaughtAtMouth(obs, u.bay, u.box_caught_side, u.caught_within_m) > 0.0; });
   check(u.box_beside_side != 0, [&] {

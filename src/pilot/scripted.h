@@ -47,13 +47,19 @@ struct Until {
   double moment_above_nm = -1.0;       // |haptic moment| felt above this
   double box_moved_m = -1.0;           // the box has moved this far since the phase began
   double box_off_seat_m = -1.0;        // the box's centre is further than this from the seat (not yet in the bay)
-  int latched = -1;                    // the grip on the bar is closed (1) or open (0); −1: not set
-  bool latched_value = false;          // as read (latched is set from it when the key is present)
-  double box_gap_above_m = -1.0;       // both hands are farther than this from the pushed face
-  double box_clear_m = -1.0;           // ... from the box, whichever face is nearest (after a side nudge)
-  bool behaviour_done = false;         // the behaviour says its job is done (e.g. a push stroke ended)
-  bool behaviour_jammed = false;       // the behaviour feels its push blocked (a push stroke's jam)
-  double timeout_s = -1.0;             // ends the phase whatever the rest say
+  // The box's push heading (BoxPushHeading, as seen) is more than this from the heading the
+  // robot has with the torso square (robot yaw − k_y·φ_H, the centre of π_y(P)'s reach after
+  // the last Eq. 12 reset), deg. Above k_y·60° (90° at k_y 1.5) π_y(P) cannot face the push
+  // at all: the pilot must turn in π_y(D) first.
+  double face_off_centre_deg = -1.0;
+  double k_y = 1.5;               // the π_y(P) gain the operator has learnt (Eq. 7; ControllerConfig's default)
+  int latched = -1;               // the grip on the bar is closed (1) or open (0); −1: not set
+  bool latched_value = false;     // as read (latched is set from it when the key is present)
+  double box_gap_above_m = -1.0;  // both hands are farther than this from the pushed face
+  double box_clear_m = -1.0;      // ... from the box, whichever face is nearest (after a side nudge)
+  bool behaviour_done = false;    // the behaviour says its job is done (e.g. a push stroke ended)
+  bool behaviour_jammed = false;  // the behaviour feels its push blocked (a push stroke's jam)
+  double timeout_s = -1.0;        // ends the phase whatever the rest say
   // With the behaviour jammed: this jam is at least the N-th in a row with the box where it was
   // at the last one (within ScriptedPilot::kSameJamM) — the pilot remembers that the same
   // push has already failed there.

@@ -109,6 +109,26 @@ TEST(BoxPlanTest, HandGapAndOffsetOnThePushedFace) {
   EXPECT_NEAR(HandGap(o), -0.02, 1e-12);
 }
 
+TEST(BoxPlanTest, AHandBesideTheBoxIsAsFarAsItsFootprintNotThePlane) {
+  // Destination 3: the box beside the robot, pushed toward −x into a slot behind it, so its
+  // pushed face's plane (x = 0) passes through the robot. Hands beside the box are its
+  // footprint's distance off (0.815 m to the nearer corner), not touching the plane.
+  Observation o = View(-0.2, -1.1, 0.0);
+  o.slot = {-2.4, -1.1, kPi};
+  o.hand_m[0] = {0.0, 0.135, 0.25};
+  o.hand_m[1] = {0.0, -0.135, 0.25};
+  EXPECT_NEAR(HandGap(o), 1.1 - 0.15 - 0.135, 1e-12);
+  // A hand slid round a corner (5 cm past the face's edge) and 2 cm past the plane still
+  // presses on it, as a hand square on the face does.
+  o.hand_m[0] = {-0.02, -1.1 + 0.2, 0.25};
+  EXPECT_NEAR(HandGap(o), -0.02, 1e-12);
+  o.hand_m[0] = {0.03, -1.1, 0.25};
+  EXPECT_NEAR(HandGap(o), 0.03, 1e-12);
+  // Beyond the box's far side it is in front of the box, not pressing: 5 cm from its face.
+  o.hand_m[0] = {-0.45, -1.1, 0.25};
+  EXPECT_NEAR(HandGap(o), 0.05, 1e-12);
+}
+
 TEST(BoxPlanTest, SideFacesForANudge) {
   // Box at the origin facing +x: pushing its right side (y = −0.15) drives it left (+y),
   // its left side right; the nearer hand's gap is measured to that face's plane.
@@ -442,6 +462,43 @@ TEST(BoxBehaviourTest, ASideNudgeStanceMovesAlongTheFaceToTurnTheBoxTowardTheSlo
     b->Start(o);
     EXPECT_EQ(b->Done(), done) << "gain " << gain << ", offset " << offset_m;
   }
+}
+
+TEST(BoxBehaviourTest, ATurnToTheBoxFaceSpinsInDToThePushHeadingAndSaysWhenToStop) {
+  // The robot faces 0.3 rad; the box's push heading is π (its slot behind it): the turn is
+  // π − 0.3 counter-clockwise, beyond π_y(P)'s 90°. On a yaw plant that accelerates with the
+  // torso's yaw (π_y(D), Eq. 8: φ̈ = 4 φ_H here), the turn speeds up, brakes, and is done
+  // within done_tol_deg of the target and slower than done_rate_rad_s — the moment for D→P.
+  auto b = Make("turn", "{to: box_face, rate_rad_s: 0.6, brake_rad_s2: 0.5, done_tol_deg: 8, done_rate_rad_s: 1.0}");
+  Observation o = View(-0.2, -1.1, 0.0);
+  o.slot = {-2.4, -1.1, kPi};
+  o.robot = {0.0, 0.0, 0.3};
+  b->Start(o);
+  Intent in;
+  double yaw = 0.3, rate = 0.0, peak_rate = 0.0, done_at_yaw = 0.0;
+  for (int i = 0; i < 20000 && !b->Done(); ++i) {
+    o.time_s = 0.001 * i;
+    o.robot.yaw_rad = WrapAngle(yaw);
+    o.robot_yaw_rate_rad_s = rate;
+    b->Act(o, o.time_s, &in);
+    rate += 4.0 * in.yaw_rad * 0.001;
+    yaw += rate * 0.001;
+    peak_rate = std::max(peak_rate, rate);
+    done_at_yaw = yaw;
+  }
+  ASSERT_TRUE(b->Done());
+  EXPECT_NEAR(done_at_yaw, kPi, 8.0 * kPi / 180.0);
+  EXPECT_GT(peak_rate, 0.4);   // it cruised, counter-clockwise
+  EXPECT_LT(peak_rate, 0.75);  // near the 0.6 rad/s asked
+  // A fixed-angle turn is as before, and never says it is done before its angle.
+  auto fixed = Make("turn", "{angle_deg: 90}");
+  o.robot = {0.0, 0.0, 0.0};
+  o.robot_yaw_rate_rad_s = 0.0;
+  fixed->Start(o);
+  fixed->Act(o, 0.0, &in);
+  EXPECT_FALSE(fixed->Done());
+  EXPECT_GT(in.yaw_rad, 0.0);
+  EXPECT_THROW(Make("turn", "{to: slot}"), InputError);
 }
 
 TEST(BoxBehaviourTest, ParametersAreChecked) {

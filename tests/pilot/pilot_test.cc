@@ -1,9 +1,11 @@
 // Pilots: strict pilot files, behaviours by name, human-like variability that is seeded,
 // and closed-loop success across seeds.
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <memory>
+#include <numbers>
 #include <string>
 #include <tuple>
 
@@ -22,6 +24,8 @@ namespace dlmsim::pilot {
 namespace {
 
 using ::testing::HasSubstr;
+
+constexpr double kPi = std::numbers::pi;
 
 class PilotFileTest : public ::testing::Test {
  protected:
@@ -158,6 +162,46 @@ TEST_F(PilotFileTest, ASecondJamInThePlaceOfTheFirstTakesTheJamsHereBranch) {
   }
   EXPECT_THAT(Error("phases:\n  - behaviour: hold\n    until: {jams_here_at_least: 0}\n"),
               HasSubstr("jams_here_at_least"));
+}
+
+TEST_F(PilotFileTest, APushBeyondTheTorsosReachTakesTheTurnBranch) {
+  // face_off_centre_deg compares the box's push heading with the heading the robot has with
+  // the torso square (its yaw − k_y·φ_H): π_y(P) reaches k_y·60° = 90° either side of it.
+  const std::string file =
+      "phases:\n"
+      "  - name: approach\n"
+      "    behaviour: hold\n"
+      "    branches:\n"
+      "      - {when: {face_off_centre_deg: 80}, next: turn_round}\n"
+      "    until: {elapsed_s: 0.5}\n"
+      "    next: pushed\n"
+      "  - {name: pushed, behaviour: hold}\n"
+      "  - {name: turn_round, behaviour: hold}\n";
+  struct Case {
+    double robot_yaw_rad, phi_h_rad, slot_yaw_rad;
+    const char* ends_in;
+  };
+  // The slot behind the robot (push heading π); the slot ahead; the robot already facing
+  // 1.2 rad but with its torso turned 0.8 rad (centre 0), a push at 1.5 rad (86° off).
+  for (const Case& c : {Case{0.0, 0.0, kPi, "turn_round"}, Case{0.0, 0.0, 0.0, "pushed"},
+                        Case{1.2, 0.8, 1.5, "turn_round"}, Case{1.2, 0.0, 1.5, "pushed"}}) {
+    auto pilot = Scripted(file);
+    Observation o;
+    o.box = {-0.2, -1.1, c.slot_yaw_rad};  // the box turned as its slot: the push heading is the slot's
+    o.box_half_x_m = 0.2;
+    o.box_half_y_m = 0.15;
+    o.slot = {-0.2 + 2.0 * std::cos(c.slot_yaw_rad), -1.1 + 2.0 * std::sin(c.slot_yaw_rad), c.slot_yaw_rad};
+    o.robot.yaw_rad = c.robot_yaw_rad;
+    o.self.phi_h_rad = c.phi_h_rad;
+    Intent in;
+    for (int i = 0; i <= 1000; ++i) {
+      o.time_s = 0.001 * i;
+      pilot->Act(o, &in);
+    }
+    EXPECT_EQ(pilot->phase_name(), c.ends_in) << "robot yaw " << c.robot_yaw_rad << ", φ_H " << c.phi_h_rad;
+  }
+  EXPECT_THAT(Error("phases:\n  - behaviour: hold\n    until: {face_off_centre_deg: 200}\n"),
+              HasSubstr("face_off_centre_deg"));
 }
 
 TEST_F(PilotFileTest, ParametersAreCheckedWithTheirLines) {

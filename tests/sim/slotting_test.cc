@@ -65,6 +65,8 @@ INSTANTIATE_TEST_SUITE_P(
         Variant{"slot_further_03", "box_slot_d2_7.5kg", {"world.slot.pose=[3.2,-1.1,-45]"}},
         Variant{"slot_right_03", "box_slot_d1_5kg", {"world.slot.pose=[2.7,0.4,25]"}},
         Variant{"mass_9_slot_left_03", "box_slot_d2_10.5kg", {"world.box.mass_kg=9", "world.slot.pose=[2.9,-0.8,-45]"}},
+        // Destination 3: the turn round in π_y(D) is planned from the slot seen, not fixed.
+        Variant{"d3_slot_left_03", "box_slot_d3_7.5kg", {"world.slot.pose=[-2.4,-0.8,180]"}},
         // With the operator's variability on, these seeds bring the box to the
         // bay's mouth turned 15–25°, caught on a side wall's end: the pilot
         // feels the stall, goes round to the caught side and nudges it clear.

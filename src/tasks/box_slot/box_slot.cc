@@ -54,6 +54,8 @@ void Settings::Declare(Schema* k) {
   k->Number("grading.seat_tol_m", &seat_tol_m, 0.0, 1.0);
   k->Number("grading.rest_speed_m_s", &rest_speed_m_s, 0.0, 10.0);
   k->Number("grading.time_limit_s", &time_limit_s, -1.0, 3600.0);
+  k->Number("grading.turn_beyond_deg", &turn_beyond_deg, -1.0, 3600.0);
+  k->Number("grading.heading_jump_deg", &heading_jump_deg, 0.0, 360.0);
   k->Bool("grading.fidelity", &fidelity);
   fidelity_limits.Declare(k);
 }
@@ -100,6 +102,14 @@ void BoxSlot::Observe(const grading::StepView& v) {
     operator_acted_s_ = t_s_;
     idle_phi_h_rad_ = op.phi_h_rad;
   }
+  yaw_unwrapped_rad_ =
+      has_last_ ? yaw_unwrapped_rad_ + std::remainder(p.yaw_rad - last_yaw_rad_, 2.0 * std::numbers::pi) : p.yaw_rad;
+  last_yaw_rad_ = p.yaw_rad;
+  if (op.u_y == Mode::kD) {
+    if (!in_yaw_d_) yaw_d_from_rad_ = yaw_unwrapped_rad_;
+    yaw_d_turn_max_rad_ = std::max(yaw_d_turn_max_rad_, std::abs(yaw_unwrapped_rad_ - yaw_d_from_rad_));
+  }
+  in_yaw_d_ = op.u_y == Mode::kD;
   if (has_last_) robot_path_m_ += std::hypot(p.x_m - robot_last_[0], p.y_m - robot_last_[1]);
   robot_last_[0] = p.x_m;
   robot_last_[1] = p.y_m;
@@ -149,13 +159,15 @@ void BoxSlot::Observe(const grading::StepView& v) {
 
 const char* BoxSlot::Settled() const {
   if (!bay_.valid || placed_since_s_ < 0.0 || t_s_ - placed_since_s_ < kSettleS) return nullptr;
+  // A turn still owed could yet be made: only a met turned_beyond_reach is settled.
+  if (s_.turn_beyond_deg >= 0.0 && yaw_d_turn_max_rad_ * kRadToDeg < s_.turn_beyond_deg) return nullptr;
   for (const double since : {box_moved_s_, touched_s_, robot_moved_s_, operator_acted_s_}) {
     if (t_s_ - since < kSettleS) return nullptr;
   }
   return "the box in the bay, seated and still for 3 s, the hands 15 cm off it, the robot and operator still";
 }
 
-void BoxSlot::Finish(const control::RobotController& /*ctrl*/, grading::GradeReport* r) {
+void BoxSlot::Finish(const control::RobotController& ctrl, grading::GradeReport* r) {
   char buf[240];
   upright_.AddCriterion(context_.common, r);
   const bool ok = set_up_ && bay_.valid;
@@ -236,6 +248,56 @@ void BoxSlot::Finish(const control::RobotController& /*ctrl*/, grading::GradeRep
   r->criteria.push_back(tl);
   if (s_.fidelity) contact_.AddCriterion(s_.fidelity_limits, r);
 
+  // The stops of π_y(D) turns: the heading reference's jump at each D→P switch (Eq. 12
+  // resets it to the present heading, so a bumpless stop jumps by nothing).
+  double jump_max_deg = 0.0, jump_t_s = 0.0;
+  int yaw_stops = 0;
+  for (int i = 0; i < ctrl.switch_count(); ++i) {
+    const control::SwitchEvent& e = ctrl.switch_event(i);
+    if (e.mapping != control::Mapping::kYaw || e.from != Mode::kD || e.to != Mode::kP) continue;
+    ++yaw_stops;
+    const double jump = std::abs(std::remainder(e.ref_after - e.ref_before, 2.0 * std::numbers::pi)) * kRadToDeg;
+    if (jump > jump_max_deg) {
+      jump_max_deg = jump;
+      jump_t_s = e.time_s;
+    }
+  }
+  const double turn_max_deg = yaw_d_turn_max_rad_ * kRadToDeg;
+  if (s_.turn_beyond_deg >= 0.0) {
+    Criterion tb{"turned_beyond_reach",
+                 turn_max_deg >= s_.turn_beyond_deg,
+                 turn_max_deg,
+                 s_.turn_beyond_deg,
+                 "deg",
+                 "",
+                 "largest change of the robot's heading within one pi_y(D) stretch (at least the limit: beyond "
+                 "pi_y(P)'s reach)"};
+    if (!tb.pass) {
+      std::snprintf(buf, sizeof(buf), "the robot never turned %.0f deg in pi_y(D) (at most %.1f deg)",
+                    s_.turn_beyond_deg, turn_max_deg);
+      tb.reason = buf;
+    }
+    r->criteria.push_back(tb);
+    Criterion hk{"heading_kept_at_stop",
+                 yaw_stops > 0 && jump_max_deg <= s_.heading_jump_deg && !ctrl.switch_log_overflowed(),
+                 jump_max_deg,
+                 s_.heading_jump_deg,
+                 "deg",
+                 "",
+                 "largest jump of the heading reference at a pi_y D->P switch (Eq. 12 resets it to the present "
+                 "heading)"};
+    if (yaw_stops == 0) {
+      hk.reason = "no pi_y D->P switch happened";
+    } else if (ctrl.switch_log_overflowed()) {
+      hk.reason = "the switch log overflowed, so not every stop was seen";
+    } else if (!hk.pass) {
+      std::snprintf(buf, sizeof(buf), "the heading reference jumped %.2f deg at the D->P switch at t = %.3f s",
+                    jump_max_deg, jump_t_s);
+      hk.reason = buf;
+    }
+    r->criteria.push_back(hk);
+  }
+
   r->metrics.emplace_back("completion_time_s", completed ? placed_since_s_ : -1.0);  // −1: never in place
   r->metrics.emplace_back("box_path_m", box_path_m_);
   r->metrics.emplace_back("robot_path_m", robot_path_m_);
@@ -245,6 +307,8 @@ void BoxSlot::Finish(const control::RobotController& /*ctrl*/, grading::GradeRep
   r->metrics.emplace_back("box_final_yaw_err_deg", yaw_err_deg);
   r->metrics.emplace_back("max_abs_pitch_rad", upright_.max_pitch_rad());
   r->metrics.emplace_back("stuck_time_s", stuck_time_s_);
+  r->metrics.emplace_back("yaw_d_turn_max_deg", turn_max_deg);
+  r->metrics.emplace_back("yaw_stop_jump_max_deg", jump_max_deg);
   r->metrics.emplace_back("contact_time_s", contact_.contact_time_s());
   r->metrics.emplace_back("p_share_before_contact",
                           before_contact_s_ > 0.0 ? before_contact_p_s_ / before_contact_s_ : 0.0);

@@ -24,6 +24,12 @@ struct Settings {
   double seat_tol_m = 0.03;
   double rest_speed_m_s = 0.01;
   double time_limit_s = -1.0;
+  // Destination 3 (a slot that needs the robot to face beyond π_y(P)'s reach): with
+  // turn_beyond_deg ≥ 0, turned_beyond_reach holds one π_y(D) turn of at least this much and
+  // heading_kept_at_stop every π_y D→P switch's heading-reference jump within
+  // heading_jump_deg (Eq. 12).
+  double turn_beyond_deg = -1.0;
+  double heading_jump_deg = 1.0;
   bool fidelity = false;  // also grade feedback_fidelity (as box_push does)
   box::FidelityLimits fidelity_limits;
   void Declare(Schema* k);
@@ -56,6 +62,10 @@ class BoxSlot final : public TaskOf<Settings> {
   double box_moved_s_ = 0.0, touched_s_ = 0.0, robot_moved_s_ = 0.0, operator_acted_s_ = 0.0;
   double idle_phi_h_rad_ = 0.0;                    // the operator's yaw when they last acted
   std::array<double, 3> still_at_{0.0, 0.0, 0.0};  // where the robot last stood (x, y, yaw)
+  // π_y(D) turns from world truth: the robot's unwrapped yaw, where the present π_y(D)
+  // stretch began, and the largest heading change within one stretch.
+  bool in_yaw_d_ = false;
+  double yaw_unwrapped_rad_ = 0.0, last_yaw_rad_ = 0.0, yaw_d_from_rad_ = 0.0, yaw_d_turn_max_rad_ = 0.0;
   // Box speed over the last rest window (ring buffer, m/s).
   std::vector<double> speed_;
   long speed_n_ = 0;

@@ -13,6 +13,7 @@
 #include <numbers>
 #include <sstream>
 #include <string>
+#include <tuple>
 
 #include <gtest/gtest.h>
 
@@ -435,6 +436,54 @@ TEST_F(SlotGraderTest, SettlesOnceTheBoxHasBeenHomeAndStillForTwoSeconds) {
   status_.theta_h_rad = 0.0;
   Observe(g.get(), 3.1);
   EXPECT_NE(g->Settled(), nullptr) << "upright again for 3 s";
+}
+
+TEST_F(SlotGraderTest, ATurnBeyondTheTorsosReachCountsOnlyInYawD) {
+  // Destination 3's grading (grading.turn_beyond_deg): the robot's heading turned 120° in
+  // one π_y(D) stretch passes; as much in π_y(P), or 60° in D, does not. Until the turn is
+  // made the run does not settle: it could still come.
+  settings_.turn_beyond_deg = 90.0;
+  auto turn_robot = [&](auto* g, double to_deg, Mode mode) {
+    mjData* d = plant_->mutable_data();
+    const int q = plant_->index().root_qpos;
+    d->qpos[q + 3] = 1.0;  // facing +x
+    d->qpos[q + 4] = d->qpos[q + 5] = d->qpos[q + 6] = 0.0;
+    plant_->Forward();
+    status_.u_y = mode;
+    Observe(g, 0.1);  // the switch, then the turn
+    for (int i = 1; i <= 12; ++i) {
+      const double yaw = to_deg * kDeg * i / 12.0;
+      d->qpos[q + 3] = std::cos(0.5 * yaw);
+      d->qpos[q + 4] = d->qpos[q + 5] = 0.0;
+      d->qpos[q + 6] = std::sin(0.5 * yaw);
+      plant_->Forward();
+      Observe(g, 0.1);
+    }
+    status_.u_y = Mode::kP;
+  };
+  for (const auto& [to_deg, mode, passes] :
+       {std::tuple{120.0, Mode::kD, true}, std::tuple{120.0, Mode::kP, false}, std::tuple{60.0, Mode::kD, false}}) {
+    auto g = MakeTask();
+    PlaceBox(0.0, 0.0, 0.0);
+    turn_robot(g.get(), to_deg, mode);
+    Observe(g.get(), 3.5);
+    EXPECT_EQ(g->Settled() != nullptr, passes) << to_deg << " deg";
+    const GradeReport r = Finish(g.get());
+    EXPECT_EQ(Crit(r, "turned_beyond_reach").pass, passes) << to_deg << " deg";
+    EXPECT_NEAR(Metric(r, "yaw_d_turn_max_deg"), mode == Mode::kD ? to_deg : 0.0, 0.01);
+    EXPECT_DOUBLE_EQ(Crit(r, "turned_beyond_reach").limit, 90.0);
+    // The grader's controller here never switched: the stop cannot be judged, so it fails.
+    EXPECT_FALSE(Crit(r, "heading_kept_at_stop").pass);
+    EXPECT_EQ(Crit(r, "heading_kept_at_stop").reason, "no pi_y D->P switch happened");
+  }
+  // Without the key neither criterion is graded; the metrics are there.
+  settings_.turn_beyond_deg = -1.0;
+  const GradeReport r = GradeAt(0.0, 0.0, 0.0);
+  for (const auto& c : r.criteria) {
+    EXPECT_NE(c.name, "turned_beyond_reach");
+    EXPECT_NE(c.name, "heading_kept_at_stop");
+  }
+  EXPECT_NEAR(Metric(r, "yaw_stop_jump_max_deg"), 0.0, 1e-12);
 }
 
 TEST(SlotScenarioTest, GradingKeysAreTheTasksWithTheirDefaults) {

@@ -1,0 +1,23 @@
+# Box slotting (paper §V-A, Fig. 5). Destination 3: the box beside the robot, its slot 2.2 m
+# behind it and facing back (180°). Pushing it needs the robot to face 180° from its start,
+# beyond π_y(P)'s reach (k_y·π/3 = 90°): the pilot turns round in π_y(D) and stops the turn
+# with D→P (Eq. 12), graded by turned_beyond_reach and heading_kept_at_stop.
+# The pilot (pilots/box_slot.yaml) plans each push stroke from the box and slot it sees; π_s(P) to line up, π_s(D) to push, π_y(P), π_A(P)
+# with the hands placed off-centre to turn the box. Moment feedback off, as the paper's pilot
+# preferred for slotting.
+name: box_slot_d3_7.5kg
+description: Slot the 7.5 kg box at destination 3.
+task: box_slot
+duration_s: 360
+seed: 3
+pilot: pilots/box_slot.yaml
+feedback: {moment_gain: 0.0}
+world:
+  box:
+    mass_kg: 7.5
+    pose: [-0.2, -1.1, 0.0]
+  slot:
+    pose: [-2.4, -1.1, 180.0]
+grading:
+  upright_pitch_rad: 0.6
+  turn_beyond_deg: 90
