@@ -8,7 +8,7 @@
 name: box_slot_d3_10.5kg
 description: Slot the 10.5 kg box at destination 3.
 task: box_slot
-duration_s: 360
+duration_s: 300
 seed: 3
 pilot: pilots/box_slot.yaml
 feedback: {moment_gain: 0.0}
