@@ -1,12 +1,12 @@
 # EXPERIMENTAL, used by no scenario: the one-long-push pilot of issue 17 (work in progress).
-# Over the seed sweep (scenarios/batches/slot_seeds.yaml: the six box_slot scenarios × seeds
-# 1–10, the human variability on) at the model's hand friction 0.3: 58 of 60 seated
-# (docs/slotting_notes.md, session 8) — d1 30/30 (5 kg 64–70 s, 7.5 kg 80–103 s, 10.5 kg
-# 50–158 s, median 52 s, 3–9 strokes), d2 28/30 (5 and 7.5 kg 71–222 s, 10.5 kg 8/10 in
-# 80–260 s, median 168 s); both failures falls. The shipped stroke pilot (pilots/box_slot.yaml)
-# seats 60 of 60 in 83–264 s, so it stays the scenarios' pilot until this one seats every
-# run of the CI's 10.5 kg sweep. With the rubber hands' friction 0.7 (session 7, before the
-# session-8 changes): 23 of 30 over seeds 1–5.
+# Over the seed sweep (scenarios/batches/slot_seeds.yaml: the nine box_slot scenarios × seeds
+# 1–10, the human variability on) at the model's hand friction 0.3: 85 of 90 seated
+# (docs/slotting_notes.md, session 9) — d1 30/30 (10.5 kg 51–141 s, median 52 s), d2 26/30
+# (10.5 kg 6/10 in 80–231 s), d3 29/30 (10.5 kg 9/10 in 38–53 s, 1–3 strokes); all five
+# failures falls, three of them at the seat. (Session 8, before destination 3: 58 of 60.) The
+# shipped stroke pilot (pilots/box_slot.yaml) seats 90 of 90 in 82–256 s, so it stays the
+# scenarios' pilot until this one seats every run of the CI's 10.5 kg sweep. With the rubber
+# hands' friction 0.7 (session 8's file): 50 of 60 over the six d1 and d2 scenarios.
 # Try it with
 #   build/dlmsim batch scenarios/batches/slot_seeds.yaml --set pilot=pilots/box_slot_push.yaml \
 #     --jobs 2 --out DIR && tools/slot_metrics DIR
