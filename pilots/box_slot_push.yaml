@@ -1,13 +1,14 @@
-# EXPERIMENTAL, used by no scenario: the one-long-push pilot of issue 17 (work in progress).
-# Over the seed sweep (scenarios/batches/slot_seeds.yaml: the nine box_slot scenarios × seeds
-# 1–10, the human variability on) at the model's hand friction 0.3: 85 of 90 seated
-# (docs/slotting_notes.md, session 9) — d1 30/30 (10.5 kg 51–141 s, median 52 s), d2 26/30
-# (10.5 kg 6/10 in 80–231 s), d3 29/30 (10.5 kg 9/10 in 38–53 s, 1–3 strokes); all five
-# failures falls, three of them at the seat. (Session 8, before destination 3: 58 of 60.) The
-# shipped stroke pilot (pilots/box_slot.yaml) seats 90 of 90 in 82–256 s, so it stays the
-# scenarios' pilot until this one seats every run of the CI's 10.5 kg sweep. With the rubber
-# hands' friction 0.7 (session 8's file): 50 of 60 over the six d1 and d2 scenarios.
-# Try it with
+# The one-long-push slotting pilot of issue 17, the pilot of destinations 1 and 3
+# (scenarios/box_slot_d1_*.yaml, box_slot_d3_*.yaml). Over the seed sweep
+# (scenarios/batches/slot_seeds.yaml: the nine box_slot scenarios × seeds 1–10, the human
+# variability on) at the model's hand friction 0.3: 88 of 90 seated (docs/slotting_notes.md,
+# session 10) — d1 30/30 (10.5 kg 49–141 s, median 52 s), d3 30/30 (10.5 kg 38–49 s, median
+# 47 s, at most 2 strokes), d2 28/30: two 10.5 kg runs bring the box to the bay's mouth turned
+# and caught on a wall's end, and fall in the recovery (a wheel against the wall) or leaning on
+# the caught box. So destination 2 keeps the stroke pilot (pilots/box_slot.yaml, 90 of 90 in
+# 82–256 s) until this one seats every run of its 10.5 kg sweep. With the rubber hands'
+# friction 0.7 (session 8's file): 50 of 60 over the six d1 and d2 scenarios.
+# Measure it with
 #   build/dlmsim batch scenarios/batches/slot_seeds.yaml --set pilot=pilots/box_slot_push.yaml \
 #     --jobs 2 --out DIR && tools/slot_metrics DIR
 # (add --set world.robot.hand_friction=0.7 for the rubber hand).
@@ -90,6 +91,7 @@ phases:
              pre_slot_m: 0.5, min_ahead_m: 0.3, max_turn_rate_rad_s: 1.0, mind_reach: true}
     branches:
       - {when: {face_off_centre_deg: 80}, next: face_turn}
+      - {when: {box_gap_below_m: 0.03, box_seated_m: 0.15, box_seated_lateral_m: 0.04, box_seated_yaw_rad: 0.1}, next: final_push}
       - {when: {box_seated_m: 0.012, box_seated_lateral_m: 0.04, box_seated_yaw_rad: 0.05, box_still_s: 0.5}, next: done}
     until: {box_gap_below_m: 0.03, timeout_s: 25}
   - name: push
@@ -469,3 +471,26 @@ phases:
     modes: {y: P}
     until: {elapsed_s: 1.0}
     next: approach
+  # The last few centimetres into the seat (the box seen within 15 cm of it, square and on the
+  # axis, hands on the face): a short push that regulates the box's speed, not the robot's
+  # (own_speed false), with a fast PI. The long push's slow loop leant on into the break-away
+  # (0.15 rad held for 0.6 s), the box hit the backrest at 0.15 m/s with the robot pitched
+  # 0.2 rad on it, a wheel unloaded and spun, and the robot fell (3 of the long push's 5
+  # failures over the seed sweep). Here the lean comes off as soon as the box moves: the
+  # robot stands up under itself, its base carries the box home, and the box meets the
+  # backrest with the robot near upright (pitch ≤ 0.1 rad) — docs/slotting_notes.md,
+  # session 10.
+  - name: final_push
+    behaviour: push_stroke
+    modes: {s: D}
+    params: {hand_spread_m: -0.09, hand_down_m: 0.55, edge_margin_m: 0.035,
+             ramp_rad_s: 0.02, lean_ff_rad: 0.05, max_lean_rad: 0.2, min_lean_rad: 0.0, speed_m_s: 0.05,
+             k_lean: 0.6, ki_lean: 0.3, own_speed: false, adapt_per_s: 4.0, overspeed_ratio: 1.5, overspeed_ease_rad_s: 0.5,
+             lift_m: 0.12, lookahead_m: 1.5, pre_slot_m: 0.5, min_ahead_m: 0.3,
+             stroke_m: 0.3, max_rel_rad: 0.3, max_drift_m: 0.1, tip_rad: 0.35,
+             stall_pitch_rad: 0.25, stall_s: 0.5, halt_s: 0.15, halt_within_m: 0.8}
+    branches:
+      - {when: {box_seated_m: 0.012, box_seated_lateral_m: 0.04, box_seated_yaw_rad: 0.05, box_still_s: 0.2}, next: seated_ease}
+      - {when: {behaviour_jammed: true}, next: stop}
+    until: {behaviour_done: true}
+    next: release

@@ -173,11 +173,11 @@ set_tests_properties(baseline_catalogue PROPERTIES LABELS "scenario;slow" TIMEOU
   FIXTURES_SETUP catalogue)
 
 # The slotting pilot over the operator's variability (issue 6: "each box scenario passes
-# with 10 pilot seeds"): the 10.5 kg box at both destinations × seeds 1-10 with motor noise
-# and sway on (scenarios/batches/slot_seeds_10.5kg.yaml), as one `--jobs 2` batch; fails
-# unless all 20 pass (the batch's exit code). ~2.5 min wall on 2 cores, alone (RUN_SERIAL:
-# the batch uses both cores). The full six-scenario sweep, slot_seeds.yaml, is measured
-# (README, Figures) but not run here: its 6.5 min would take CI past 30 min.
+# with 10 pilot seeds"): the 10.5 kg box at the three destinations × seeds 1-10 with motor
+# noise and sway on (scenarios/batches/slot_seeds_10.5kg.yaml), as one `--jobs 2` batch; fails
+# unless all 30 pass (the batch's exit code). About a minute wall on 2 cores, alone
+# (RUN_SERIAL: the batch uses both cores). The full nine-scenario sweep, slot_seeds.yaml, is
+# measured (README, Figures) but not run here.
 add_test(NAME slot_seed_sweep COMMAND dlmsim batch ${CMAKE_SOURCE_DIR}/scenarios/batches/slot_seeds_10.5kg.yaml
   --jobs 2 --out ${CMAKE_CURRENT_BINARY_DIR}/slot_seed_sweep)
 set_tests_properties(slot_seed_sweep PROPERTIES LABELS "scenario;slow" TIMEOUT 1500 RUN_SERIAL TRUE COST 170)

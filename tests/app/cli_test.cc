@@ -391,7 +391,7 @@ TEST_F(CliTest, TheResolvedScenarioRepeatsTheRunBitForBitFromAnyDirectory) {
 // never from the current directory: a shipped scenario validates from /, and a copy of it in
 // another folder is refused from the repository root as from anywhere, naming where it looked.
 TEST_F(CliTest, APilotPathResolvesFromTheScenarioNotTheCurrentDirectory) {
-  const std::string shipped = kSourceDir + "/scenarios/box_slot_d1_5kg.yaml";
+  const std::string shipped = kSourceDir + "/scenarios/box_slot_d2_5kg.yaml";
   const Outcome from_root = Run({"validate", shipped}, "/");
   EXPECT_EQ(from_root.code, 0) << from_root.err;
   const Outcome run_from_root =

@@ -78,6 +78,25 @@ INSTANTIATE_TEST_SUITE_P(
                 {"seed=9", "operator.motor_noise_rad=0.002", "operator.sway_rad=0.01"}}),
     [](const ::testing::TestParamInfo<Variant>& i) { return std::string(i.param.name); });
 
+// The last centimetres into the seat (destination 1's 10.5 kg box placed 8 cm short of it):
+// the long-push pilot's final push regulates the box's speed and takes its lean off as the
+// box breaks away, so the box is carried home with the robot near upright. Its long push,
+// leaning on into the break-away, pitched the robot 0.20-0.24 rad on the box against the
+// backrest here (seeds 1-6), and that is how it fell at the seat in the seed sweep
+// (docs/slotting_notes.md, session 10).
+TEST(SlotFinalPushTest, ABoxShortOfTheSeatIsPushedHomeInOneStrokeWithTheRobotNearUpright) {
+  for (int seed : {1, 2, 3}) {
+    const RunResult r =
+        RunScenario("box_slot_d1_10.5kg", {"world.box.pose=[2.6275,0.6662,25]", "seed=" + std::to_string(seed),
+                                           "operator.motor_noise_rad=0.002", "operator.sway_rad=0.01"});
+    ASSERT_FALSE(r.error) << r.error_reason;
+    EXPECT_EQ(r.verdict.verdict, "pass") << "seed " << seed << ": " << Failing(r);
+    EXPECT_EQ(Metric(r, "push_strokes"), 1.0) << "seed " << seed;
+    EXPECT_LT(Metric(r, "max_abs_pitch_rad"), 0.2) << "seed " << seed;
+    EXPECT_LT(Metric(r, "completion_time_s"), 30.0) << "seed " << seed;
+  }
+}
+
 // The seed sweep (scenarios/batches/slot_seeds.yaml) is not ten copies of one run: with its
 // variability on, two seeds give two different runs, and one seed twice gives the same run.
 TEST(SlotSeedSweepTest, VariabilityMakesSeedsDiffer) {
