@@ -148,15 +148,15 @@ dlmsim_test(arm_physics_test SOURCES control/arm_physics_test.cc LIBS dlmsim_con
 dlmsim_test(trace_test SOURCES pilot/trace_test.cc LIBS dlmsim_pilot)
 dlmsim_test(box_behaviours_test SOURCES pilot/box_behaviours_test.cc LIBS dlmsim_pilot dlmsim_control)
 
-# The models must pass MuJoCo's own checker and urdfdom's. testxml saves and reloads the
-# model as ./_tempfile_.xml, so each runs in a directory of its own (ctest -j2 ran two in
-# one directory, each reading the other's file).
+# The models must pass MuJoCo's own checker and urdfdom's. MuJoCo 2.2.2's testxml saves and
+# reloads the model as _tempfile_.xml beside the model file, whatever the working directory
+# (strace: build/models/_tempfile_.xml), and deletes it: two at once read each other's file
+# or none ("XML_ERROR_FILE_NOT_FOUND", reproduced with ctest -R testxml -j4). One lock on the
+# model directory runs them one at a time (0.1 s each).
 foreach(f satyrr scene_box scene_carry hmi)
-  set(testxml_dir ${CMAKE_CURRENT_BINARY_DIR}/testxml/${f})
-  file(MAKE_DIRECTORY ${testxml_dir})
-  add_test(NAME mujoco_testxml_${f} COMMAND mujoco-testxml ${DLMSIM_MODEL_DIR}/${f}.xml
-    WORKING_DIRECTORY ${testxml_dir})
-  set_tests_properties(mujoco_testxml_${f} PROPERTIES LABELS unit FAIL_REGULAR_EXPRESSION "[Ee]rror")
+  add_test(NAME mujoco_testxml_${f} COMMAND mujoco-testxml ${DLMSIM_MODEL_DIR}/${f}.xml)
+  set_tests_properties(mujoco_testxml_${f} PROPERTIES LABELS unit FAIL_REGULAR_EXPRESSION "[Ee]rror"
+    RESOURCE_LOCK dlmsim_model_dir)
 endforeach()
 add_test(NAME check_urdf COMMAND check_urdf ${DLMSIM_URDF})
 set_tests_properties(check_urdf PROPERTIES LABELS unit PASS_REGULAR_EXPRESSION "Successfully Parsed XML")
