@@ -478,7 +478,7 @@ phases:
   # 0.2 rad on it, a wheel unloaded and spun, and the robot fell (3 of the long push's 5
   # failures over the seed sweep). Here the lean comes off as soon as the box moves: the
   # robot stands up under itself, its base carries the box home, and the box meets the
-  # backrest with the robot near upright (pitch ≤ 0.1 rad) — docs/slotting_notes.md,
+  # backrest with the robot near upright (pitch ≈ 0.1 rad, not 0.2) — docs/slotting_notes.md,
   # session 10.
   - name: final_push
     behaviour: push_stroke
