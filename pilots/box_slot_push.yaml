@@ -1,13 +1,10 @@
-# The one-long-push slotting pilot of issue 17, the pilot of destinations 1 and 3
-# (scenarios/box_slot_d1_*.yaml, box_slot_d3_*.yaml). Over the seed sweep
-# (scenarios/batches/slot_seeds.yaml: the nine box_slot scenarios × seeds 1–10, the human
-# variability on) at the model's hand friction 0.3: 88 of 90 seated (docs/slotting_notes.md,
-# session 10) — d1 30/30 (10.5 kg 49–141 s, median 52 s), d3 30/30 (10.5 kg 38–49 s, median
-# 47 s, at most 2 strokes), d2 28/30: two 10.5 kg runs bring the box to the bay's mouth turned
-# and caught on a wall's end, and fall in the recovery (a wheel against the wall) or leaning on
-# the caught box. So destination 2 keeps the stroke pilot (pilots/box_slot.yaml, 90 of 90 in
-# 82–256 s) until this one seats every run of its 10.5 kg sweep. With the rubber hands'
-# friction 0.7 (session 8's file): 50 of 60 over the six d1 and d2 scenarios.
+# The one-long-push slotting pilot of issue 17, the pilot of every box_slot scenario
+# (scenarios/box_slot_d{1,2,3}_*.yaml). Over the seed sweep (scenarios/batches/slot_seeds.yaml:
+# the nine box_slot scenarios × seeds 1–10, the human variability on) at the model's hand
+# friction 0.3: 90 of 90 seated, and 90 of 90 over seeds 11–20 — 180 of 180, no falls
+# (docs/slotting_notes.md, session 11): d1 10.5 kg 50–64 s, d2 10.5 kg 130–220 s, d3 10.5 kg
+# 37–49 s (at most 2 strokes). The stroke pilot (pilots/box_slot.yaml) is kept for the stuck
+# box and as the reference the fidelity figures are measured against.
 # Measure it with
 #   build/dlmsim batch scenarios/batches/slot_seeds.yaml --set pilot=pilots/box_slot_push.yaml \
 #     --jobs 2 --out DIR && tools/slot_metrics DIR
@@ -49,10 +46,14 @@
 #    bay (halt_s: it hit the backrest or a wall's end — "once the box stops moving, the pilot
 #    ceases pushing"; → stop), the robot pitching on a box that will not give (stall), or the
 #    box nearly at the bay but not lined up with it (align_*: stop short, line up again
-#    off-centre and make the final push).
-# Stopping: the lean is eased in π_s(D) in 0.3 s with the hands still on the box (a box that
+#    off-centre and make the final push). A long push that brings the box within
+#    coast_within_m of the seat takes its lean off there: the box slides the last 5 cm on its
+#    momentum, rather than meeting the backrest with the robot leaning 0.2 rad on it.
+# Stopping: the lean is eased in π_s(D) in 0.45 s with the hands still on the box (a box that
 # stopped dead under the lean spins the wheels; easing in D, which does not track the wheels'
-# speed, lets them grip again) and the hands are drawn off it — at the seat in 1 s
+# speed, lets them grip again: eased in 0.3 s off a box caught at the bay's mouth at 0.26 rad
+# of pitch, the wheels spun and the robot fell; in 1 s, the robot standing up pushed a
+# heavy box on 13 cm, ran into it as it stopped, and fell back) and the hands are drawn off it — at the seat in 1 s
 # (seated_ease): the box is against the backrest, and easing a 0.16 rad lean in 0.3 s there
 # made the wheels drive forward into it and spin (odometry 3.6 m/s, torque at its 7 N·m
 # limit), and the switch to π_s(P) after it spun the robot round and over; the pilot stays in π_s(D) until
@@ -104,10 +105,10 @@ phases:
              lift_m: 0.12,
              lookahead_m: 1.5, pre_slot_m: 0.5, min_ahead_m: 0.3,
              angle_gain: 1.0, max_angle_rad: 0.25, angle_damping_s: 0.5, max_curvature_per_m: 0.6,
-             shift_gain_m_per_rad: 0.2, shift_damping_m_s_per_rad: 0.2, max_offset_m: 0.06, centre_rate_per_s: 2.0,
+             shift_gain_m_per_rad: 0.3, shift_damping_m_s_per_rad: 0.2, max_offset_m: 0.06, centre_rate_per_s: 2.0,
              max_shift_m: 0.08, reach_gain: 0.5, max_reach_m: 0.04,
              stroke_m: 4.0, turn_stroke_m: 4.0, max_rel_rad: 0.3, max_drift_m: 0.1, stuck_s: 0, tip_rad: 0.35,
-             stall_pitch_rad: 0.25, stall_s: 0.5, halt_s: 0.15, halt_within_m: 0.8,
+             stall_pitch_rad: 0.25, stall_s: 0.5, halt_s: 0.15, halt_within_m: 0.8, coast_within_m: 0.05,
              align_check_m: 1.0, align_mouth_m: 0.3, align_yaw_rad: 0.1, align_lateral_m: 0.08}
     branches:
       - {when: {box_seated_m: 0.012, box_seated_lateral_m: 0.04, box_seated_yaw_rad: 0.05, box_still_s: 0.2}, next: seated_ease}
@@ -122,8 +123,8 @@ phases:
   - name: stop
     behaviour: back_off
     modes: {s: D}
-    params: {ease_s: 0.3, retract_s: 0.5, retract: 0.9, speed_m_s: 0.0, hand_spread_m: -0.09, hand_down_m: 0.55}
-    until: {elapsed_s: 1.0, pitch_below_rad: 0.035, speed_below: 0.6, force_below_n: 15, box_gap_above_m: 0.03, timeout_s: 4}
+    params: {ease_s: 0.45, retract_s: 0.5, retract: 0.9, speed_m_s: 0.0, hand_spread_m: -0.09, hand_down_m: 0.55}
+    until: {elapsed_s: 1.1, pitch_below_rad: 0.035, speed_below: 0.6, force_below_n: 15, box_gap_above_m: 0.03, timeout_s: 4}
     next: back_off
   - name: release
     behaviour: back_off

@@ -390,6 +390,7 @@ void PushStroke::Declare(Schema* k, PushStroke* b) {
   k->Number("params.halt_within_m", &b->halt_within_m_, 0.0, 10.0);
   k->Number("params.align_check_m", &b->align_check_m_, 0.0, 5.0);
   k->Number("params.final_max_lean_rad", &b->final_max_lean_rad_, 0.0, 0.4);
+  k->Number("params.coast_within_m", &b->coast_within_m_, 0.0, 1.0);
   k->Number("params.align_mouth_m", &b->align_mouth_m_, 0.0, 5.0);
   k->Number("params.align_yaw_rad", &b->align_yaw_rad_, 0.0, 1.0);
   k->Number("params.align_lateral_m", &b->align_lateral_m_, 0.0, 1.0);
@@ -448,7 +449,8 @@ void PushStroke::Act(const Observation& o, double, Intent* in) {
   }
   // Near the seat the pilot leans no harder than final_max_lean_rad: the last centimetres
   // end against the backrest, and a box that stops dead under a hard lean spins the wheels.
-  const double cap = final_max_lean_rad_ > 0.0 && to_go < slow_within_m_ ? final_max_lean_rad_ : 1.0;
+  const bool coasting = coast_within_m_ > 0.0 && to_go < coast_within_m_ && start_along_m_ < -coast_within_m_;
+  const double cap = coasting ? 0.0 : (final_max_lean_rad_ > 0.0 && to_go < slow_within_m_ ? final_max_lean_rad_ : 1.0);
   lean_.Act(o, v_want, dt, in, cap);
   // The robot drifts sideways along the face as it steers; the pilot moves both hands back
   // toward the contact offset the stroke began with (an unplanned offset turns the box).
@@ -597,9 +599,14 @@ void ProbePush::Start(const Observation& o) {
   yaw_cmd_ = o.self.phi_h_rad;
   lean_.Start();
   last_t_ = o.time_s;
+  have_arms_ = false;
 }
 
 void ProbePush::Act(const Observation& o, double t, Intent* in) {
+  if (!have_arms_) {
+    arms0_ = in->arm_q_rad;
+    have_arms_ = true;
+  }
   const double dt = StepDt(o.time_s, &last_t_);
   lean_.Act(o, dt, in);
   in->yaw_rad = yaw_cmd_;
@@ -607,6 +614,10 @@ void ProbePush::Act(const Observation& o, double t, Intent* in) {
   std::array<double, kArms> reach{};
   reach[hand_ == "left" ? 0 : 1] = up * reach_m_;
   posture_.Apply(0.0, 0.0, 1.0, in, reach);
+  if (up >= 1.0) return;
+  for (int a = 0; a < kArms; ++a) {
+    for (int j = 0; j < kArmJoints; ++j) in->arm_q_rad[a][j] = (1.0 - up) * arms0_[a][j] + up * in->arm_q_rad[a][j];
+  }
 }
 
 void Nudge::Declare(Schema* k, Nudge* b) {

@@ -230,6 +230,10 @@ class PushStroke final : public Behaviour {
   double align_check_m_ = 0.0, align_mouth_m_ = 0.3, align_yaw_rad_ = 0.1, align_lateral_m_ = 0.1;
   double start_along_m_ = 0.0;
   double final_max_lean_rad_ = 0.0;  // lean cap within slow_within_m of the seat (0: none)
+  // With coast_within_m set, a stroke begun further out than coast_within_m from the seat
+  // stops leaning once the box is within it: the box slides the last centimetres on its own
+  // momentum and the robot's, rather than meeting the backrest under a lean.
+  double coast_within_m_ = 0.0;
   bool jammed_ = false, stalled_ = false;
   double speed_m_s_ = 0.15, final_speed_m_s_ = 0.06, slow_within_m_ = 0.6, lookahead_m_ = 0.8;
   double pre_slot_m_ = 0.0, min_ahead_m_ = 0.15;
@@ -302,6 +306,11 @@ class ProbePush final : public Behaviour {
   HeldLean lean_{0.12};
   double reach_m_ = 0.06, ramp_s_ = 1.0;
   double yaw_cmd_ = 0.0, last_t_ = 0.0;
+  // The arms start from where the last phase left them (a lifted push's hands included) and
+  // move to the probe's posture over ramp_s: dropped at once, the hands slide down the face
+  // and the robot, leaning on the box, falls onto it.
+  std::array<std::array<double, kArmJoints>, kArms> arms0_{};
+  bool have_arms_ = false;
 };
 
 // A short sideways nudge (π_s(D)) on the face the line-up put the hands on: square to that

@@ -404,12 +404,12 @@ TEST_F(CliTest, APilotPathResolvesFromTheScenarioNotTheCurrentDirectory) {
     const Outcome r = Run({"validate", copy}, cwd);
     EXPECT_EQ(r.code, kExitInput) << cwd << ": " << r.out;
     EXPECT_EQ(CountLines(r.err), 1) << r.err;
-    EXPECT_THAT(r.err, HasSubstr("pilot: no pilot file 'pilots/box_slot.yaml' (tried " + dir_ +
-                                 "/elsewhere/pilots/box_slot.yaml, " + dir_ + "/pilots/box_slot.yaml;"));
+    EXPECT_THAT(r.err, HasSubstr("pilot: no pilot file 'pilots/box_slot_push.yaml' (tried " + dir_ +
+                                 "/elsewhere/pilots/box_slot_push.yaml, " + dir_ + "/pilots/box_slot_push.yaml;"));
   }
   // On the command line a relative path is the current directory's.
-  const Outcome set = Run({"run", copy, "--set", "pilot=pilots/box_slot.yaml", "--set", "duration_s=0.05", "--quiet",
-                           "--out", dir_ + "/set_pilot"},
+  const Outcome set = Run({"run", copy, "--set", "pilot=pilots/box_slot_push.yaml", "--set", "duration_s=0.05",
+                           "--quiet", "--out", dir_ + "/set_pilot"},
                           kSourceDir);
   EXPECT_TRUE(set.code == 0 || set.code == 1) << set.err;
 }

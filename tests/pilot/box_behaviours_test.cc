@@ -279,6 +279,32 @@ TEST(BoxBehaviourTest, ProbeReachesOneHandFurtherIntoTheFace) {
   EXPECT_GE(in.lean_rad, 0.06 - 1e-9);
 }
 
+TEST(BoxBehaviourTest, ProbeStartsFromTheArmsTheLastPhaseLeftAndReachesItsOwnPostureOverItsRamp) {
+  // The last phase (a lifted push) left the arms elsewhere: at the probe's first step they
+  // are still there — dropped at once, the hands slide down the face and a robot leaning on
+  // the box falls onto it — and after ramp_s they are the probe's own posture.
+  auto b = Make("probe_push", "{hand: right, reach_m: 0.12, ramp_s: 0.5, lean_rad: 0.06}");
+  Observation o = View(0.7, 0.0, 0.0);
+  const Intent own = ActFor(b.get(), &o, 1.0);
+  auto lifted = Make("probe_push", "{hand: right, reach_m: 0.12, ramp_s: 0.5, lean_rad: 0.06}");
+  Intent in;
+  for (int a = 0; a < kArms; ++a) in.arm_q_rad[a] = {0.1, 0.2, -0.9, 0.4};
+  const auto before = in.arm_q_rad;
+  o.time_s = 0.0;
+  lifted->Start(o);
+  lifted->Act(o, 0.0, &in);
+  for (int a = 0; a < kArms; ++a) {
+    for (int j = 0; j < kArmJoints; ++j) EXPECT_NEAR(in.arm_q_rad[a][j], before[a][j], 1e-12) << a << j;
+  }
+  for (int i = 1; i <= 1000; ++i) {
+    o.time_s = 0.001 * i;
+    lifted->Act(o, o.time_s, &in);
+  }
+  for (int a = 0; a < kArms; ++a) {
+    for (int j = 0; j < kArmJoints; ++j) EXPECT_EQ(in.arm_q_rad[a][j], own.arm_q_rad[a][j]) << a << j;
+  }
+}
+
 TEST(BoxBehaviourTest, NudgeTurnsTowardTheSideFacesNormalAndEndsOnceTheBoxMoved) {
   // Nudging the right side of a box facing +x: the torso turns left (toward +90°), and the
   // phase ends when the box has moved moved_m.
@@ -393,6 +419,28 @@ TEST(BoxBehaviourTest, PushStrokeEasesOffASurgeNoFurtherThanUpright) {
       EXPECT_NEAR(in.lean_rad, 0.1 - 0.05 * 0.37 * 4.0 + p_term, 2e-3);
     }
   }
+}
+
+TEST(BoxBehaviourTest, PushStrokeCoastsTheLastCentimetresOfALongPush) {
+  // coast_within_m 0.05: a stroke begun 0.5 m out takes its lean off once the box is 4 cm
+  // from the seat (only the posture target's adaptation is left, held at 0 here); a stroke
+  // begun 4 cm out (the final push) leans as it would without the coast.
+  const std::string p =
+      "{own_speed: true, lean_ff_rad: 0.1, k_lean: 0.06, ki_lean: 0.05, max_lean_rad: 0.25, min_lean_rad: -0.1, "
+      "adapt_per_s: 0, stuck_s: 0, coast_within_m: 0.05}";
+  auto b = Make("push_stroke", p);
+  Observation o = View(0.7, 0.0, 0.0, 0.48, 0.0);
+  o.slot = {1.2, 0.0, 0.0};  // the box's centre 0.5 m short of the seat
+  o.robot_speed_m_s = o.box_speed_m_s = 0.1;
+  Intent in = ActFor(b.get(), &o, 0.5);
+  EXPECT_GT(in.lean_rad, 0.05);
+  o.box.x_m = 1.16;  // 4 cm to go
+  o.hand_m[0][0] = o.hand_m[1][0] = 0.94;
+  ActNext(b.get(), &o, &in);
+  EXPECT_LE(in.lean_rad, 0.0);
+  auto last = Make("push_stroke", p);
+  Intent near = ActFor(last.get(), &o, 0.5);
+  EXPECT_GT(near.lean_rad, 0.05);
 }
 
 TEST(BoxBehaviourTest, PushStrokeDrawsTheHandsInToKeepTheOuterOneOffTheEdge) {

@@ -52,9 +52,10 @@ TEST_P(SlotVariantTest, BoxEndsSeatedInTheBay) {
 INSTANTIATE_TEST_SUITE_P(
     Ranges, SlotVariantTest,
     ::testing::Values(
-        // A still operator: with the default sway and motor noise the stroke pilot does not
-        // slot the 10.5 kg box at friction 0.45 (seeds 1–3: 15 strokes of ≈ 7 cm and the box
-        // 0.75 m short at 300 s, or a fall; docs/slotting_notes.md, session 8).
+        // A still operator: with the default sway and motor noise the pilot slots the 10.5 kg
+        // box at friction 0.45 in 4 of seeds 1–6 (72–246 s; seed 4 falls, seed 6 runs out of
+        // time), at the top of what the robot's lean can push (docs/slotting_notes.md,
+        // sessions 8 and 11).
         Variant{"friction_045",
                 "box_slot_d1_10.5kg",
                 {"world.box.friction=0.45", "operator.motor_noise_rad=0", "operator.sway_rad=0"}},
