@@ -2,8 +2,8 @@
 # (scenarios/box_slot_d{1,2,3}_*.yaml). Over the seed sweep (scenarios/batches/slot_seeds.yaml:
 # the nine box_slot scenarios × seeds 1–10, the human variability on) at the model's hand
 # friction 0.3: 90 of 90 seated, and 90 of 90 over seeds 11–20 — 180 of 180, no falls
-# (docs/slotting_notes.md, session 11): d1 10.5 kg 50–64 s, d2 10.5 kg 130–220 s, d3 10.5 kg
-# 37–49 s (at most 2 strokes). The stroke pilot (pilots/box_slot.yaml) is kept for the stuck
+# (docs/slotting_notes.md, session 11): d1 10.5 kg 50–64 s, 7.5 kg 48–92 s, 5 kg 37–69 s;
+# d2 10.5 kg 86–301 s; d3 10.5 kg 36–52 s (at most 2 strokes). The stroke pilot (pilots/box_slot.yaml) is kept for the stuck
 # box and as the reference the fidelity figures are measured against.
 # Measure it with
 #   build/dlmsim batch scenarios/batches/slot_seeds.yaml --set pilot=pilots/box_slot_push.yaml \
@@ -48,7 +48,14 @@
 #    box nearly at the bay but not lined up with it (align_*: stop short, line up again
 #    off-centre and make the final push). A long push that brings the box within
 #    coast_within_m of the seat takes its lean off there: the box slides the last 5 cm on its
-#    momentum, rather than meeting the backrest with the robot leaning 0.2 rad on it.
+#    momentum, rather than meeting the backrest with the robot leaning 0.2 rad on it. A light
+#    box (slid under less than halt_light_rad of lean) that comes to rest as the pilot eases
+#    off a surge (its lean when the box last moved under half the most it leant while it
+#    slid: halt_lean_ratio) has hit nothing: the pilot leans in again instead of stopping,
+#    backing off and lining up afresh — a 7.5 kg box at destination 1 took 8 strokes of
+#    10–14 cm that way. Seen against a wall's end, coasting into the seat, or still turned
+#    more than align_yaw_rad from the path (the pause is the chance to line up off-centre
+#    for the turn), it halts.
 # Stopping: the lean is eased in π_s(D) in 0.45 s with the hands still on the box (a box that
 # stopped dead under the lean spins the wheels; easing in D, which does not track the wheels'
 # speed, lets them grip again: eased in 0.3 s off a box caught at the bay's mouth at 0.26 rad
@@ -109,6 +116,7 @@ phases:
              max_shift_m: 0.08, reach_gain: 0.5, max_reach_m: 0.04,
              stroke_m: 4.0, turn_stroke_m: 4.0, max_rel_rad: 0.3, max_drift_m: 0.1, stuck_s: 0, tip_rad: 0.35,
              stall_pitch_rad: 0.25, stall_s: 0.5, halt_s: 0.15, halt_within_m: 0.8, coast_within_m: 0.05,
+             halt_lean_ratio: 0.5, halt_light_rad: 0.14,
              align_check_m: 1.0, align_mouth_m: 0.3, align_yaw_rad: 0.1, align_lateral_m: 0.08}
     branches:
       - {when: {box_seated_m: 0.012, box_seated_lateral_m: 0.04, box_seated_yaw_rad: 0.05, box_still_s: 0.2}, next: seated_ease}

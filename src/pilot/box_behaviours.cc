@@ -21,6 +21,8 @@ constexpr double kHandMarginM = 0.04;
 constexpr double kHaltAfterM = 0.1;
 // A box whose centre is this close to the seat along the slot's axis is at the backrest, m.
 constexpr double kAtSeatM = 0.05;
+// A box's footprint this close to a side wall's open end touches it (the pilots' caught_within_m).
+constexpr double kWallEndTouchM = 0.015;
 // Box speed at which the pilot steers with full authority, m/s; how far off the face's
 // normal it turns while the box is stuck, rad.
 constexpr double kSteerSpeedMS = 0.1;
@@ -388,6 +390,8 @@ void PushStroke::Declare(Schema* k, PushStroke* b) {
   k->Number("params.stall_s", &b->stall_s_, 0.0, 60.0);
   k->Number("params.halt_s", &b->halt_s_, 0.0, 10.0);
   k->Number("params.halt_within_m", &b->halt_within_m_, 0.0, 10.0);
+  k->Number("params.halt_lean_ratio", &b->halt_lean_ratio_, 0.0, 1.0);
+  k->Number("params.halt_light_rad", &b->halt_light_rad_, 0.0, 1.0);
   k->Number("params.align_check_m", &b->align_check_m_, 0.0, 5.0);
   k->Number("params.final_max_lean_rad", &b->final_max_lean_rad_, 0.0, 0.4);
   k->Number("params.coast_within_m", &b->coast_within_m_, 0.0, 1.0);
@@ -403,6 +407,8 @@ void PushStroke::Start(const Observation& o) {
   slid_ = false;
   start_s_ = o.time_s;
   start_along_m_ = BoxInSlotFrame(o).along_m;
+  slide_lean_max_rad_ = 0.0;
+  last_slide_lean_rad_ = 0.0;
   lean_.Start(o.time_s);
   yaw_cmd_ = o.self.phi_h_rad;
   last_t_ = o.time_s;
@@ -519,7 +525,21 @@ void PushStroke::Act(const Observation& o, double, Intent* in) {
   // halted at once, every push there ended 0.15 s in and the pilot backed off, lined up and
   // pushed again, unchanged, for the rest of the run (docs/slotting_notes.md, session 7).
   const bool at_seat = std::abs(sv.along_m) < kAtSeatM && last_sliding_s_ > start_s_;
-  const bool halted = halt_s_ > 0.0 && near_bay && (slid_ || at_seat) && still_s >= halt_s_;
+  if (sliding) {
+    slide_lean_max_rad_ = std::max(slide_lean_max_rad_, o.self.theta_h_rad);
+    last_slide_lean_rad_ = o.self.theta_h_rad;
+  }
+  // Coasting into the seat, the pilot took its lean off on purpose: a box that stops there
+  // halts; so does one seen against a side wall's open end, whatever the lean it met it with
+  // (pushed on, it turns the robot off the face), and one still turned more than
+  // align_yaw_rad from the path's heading: the pause is the pilot's chance to line up afresh,
+  // off-centre for the turn (pushed on from where the hands are, it reaches the mouth turned).
+  const bool at_wall_end = halt_lean_ratio_ > 0.0 && (CaughtAtMouth(o, BayView{}, 1, kWallEndTouchM) > 0.0 ||
+                                                      CaughtAtMouth(o, BayView{}, -1, kWallEndTouchM) > 0.0);
+  const bool leaning_on = halt_lean_ratio_ <= 0.0 || coasting || at_wall_end || std::abs(turn) > align_yaw_rad_ ||
+                          slide_lean_max_rad_ >= halt_light_rad_ ||
+                          last_slide_lean_rad_ >= halt_lean_ratio_ * slide_lean_max_rad_;
+  const bool halted = halt_s_ > 0.0 && near_bay && (slid_ || at_seat) && still_s >= halt_s_ && leaning_on;
   jammed_ = jammed_ || halted;
   const bool stuck = stuck_s_ > 0.0 && lean_.stalled_s(o.time_s) > stuck_s_;
   // The robot tips further than any push needs (it leans on a box that will not give).

@@ -218,6 +218,15 @@ class PushStroke final : public Behaviour {
   // backrest, a wall's end) and the robot, leaning on it, must stop pushing at once (paper
   // §V-A: "once the box stops moving, the pilot ceases pushing").
   double halt_s_ = 0.0, halt_within_m_ = 0.8;  // ... with its centre within halt_within_m of the seat
+  // With halt_lean_ratio set, a box that stops has halted only if, when it last moved, the
+  // pilot was leaning at least that share of the most it leant while the box slid in this
+  // stroke (its own lean, felt): a box that comes to rest as the pilot eases off a surge has
+  // hit nothing, and the pilot leans in again rather than stopping to line up afresh. One
+  // that hits the backrest or a wall's end stops under the lean that was sliding it.
+  // Only for a box that slid under less than halt_light_rad of lean: leaning in again on a heavy
+  // box near the bay's mouth is the stall regime (a lean near stall_pitch_rad), so one that
+  // stops is halted and the pilot lines up afresh, eased or not.
+  double halt_lean_ratio_ = 0.0, halt_light_rad_ = 1.0, slide_lean_max_rad_ = 0.0, last_slide_lean_rad_ = 0.0;
   bool slid_ = false;
   // With turn_slow_rad set, the speed wanted is divided by 1 + (turn the path wants, rad) /
   // turn_slow_rad (never below final_speed_m_s).

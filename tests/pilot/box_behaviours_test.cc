@@ -389,6 +389,38 @@ TEST(BoxBehaviourTest, PushStrokeHaltsAtTheSeatOnlyABoxThatMovedAndStopped) {
   }
 }
 
+TEST(BoxBehaviourTest, PushStrokeHaltsALightBoxOnlyIfItStoppedUnderTheLeanThatSlidIt) {
+  // halt_lean_ratio 0.5, halt_light_rad 0.14, the box square to the slot on its axis: a box
+  // slid under 0.1 rad of lean that comes to rest with the pilot leaning 0.03 (it eased off)
+  // has hit nothing, and the stroke goes on; one that stops while the pilot still leans 0.1
+  // has hit something. A box that slid under 0.2 rad (heavy) halts whatever the lean it
+  // stopped under, and so does a light one still turned 0.3 rad from the path.
+  struct Case {
+    double slide_lean, stop_lean, yaw;
+    bool halts;
+  };
+  for (const Case c : {Case{0.1, 0.03, 0.0, false}, Case{0.1, 0.1, 0.0, true}, Case{0.2, 0.03, 0.0, true},
+                       Case{0.1, 0.03, 0.3, true}}) {
+    auto b = Make("push_stroke",
+                  "{halt_s: 0.15, halt_within_m: 0.8, stuck_s: 0, halt_lean_ratio: 0.5, halt_light_rad: 0.14}");
+    Observation o = View(0.7, 0.0, c.yaw, 0.48, 0.0);
+    o.slot = {1.2, 0.0, 0.0};
+    o.robot.yaw_rad = c.yaw;  // square to the face
+    o.self.theta_h_rad = c.slide_lean;
+    o.box_speed_m_s = 0.1;
+    ActFor(b.get(), &o, 0.3);
+    o.box.x_m += 0.15;  // slid 15 cm in this stroke
+    o.hand_m[0][0] = o.hand_m[1][0] = 0.63;
+    Intent in;
+    o.self.theta_h_rad = c.stop_lean;
+    ActNext(b.get(), &o, &in);  // the last moving sample, under the stop lean
+    o.box_speed_m_s = 0.0;
+    for (int i = 0; i < 500; ++i) ActNext(b.get(), &o, &in);
+    EXPECT_EQ(b->Jammed(), c.halts) << c.slide_lean << " " << c.stop_lean << " " << c.yaw;
+    EXPECT_EQ(b->Done(), c.halts) << c.slide_lean << " " << c.stop_lean << " " << c.yaw;
+  }
+}
+
 TEST(BoxBehaviourTest, PushStrokeEasesOffASurgeNoFurtherThanUpright) {
   // The box 0.4 m from the seat (speed wanted 0.06 + 0.14 · 0.4 / 0.8 = 0.13 m/s), the hands
   // on it and the robot going 0.5 m/s: with overspeed_ratio 2.5 the pilot takes its lean off

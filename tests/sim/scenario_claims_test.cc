@@ -186,7 +186,7 @@ TEST(DefaultScenarioTest, TheHeavyBoxIsSlotted) {
 
 // Paper Fig. 5B: the pilot uses π_s(P) to line up before contact and π_s(D) while pushing;
 // switching between them at every stroke. Destination 2's 7.5 kg box: its long push steers
-// by the hands' offset (r 0.375 at seed 3). The 10.5 kg box there (r −0.03) is steered by
+// by the hands' offset (r 0.34 at seed 3). The 10.5 kg box there (r −0.03) is steered by
 // the heading and, caught at the bay's mouth, by side nudges, which the correlation does not
 // credit (docs/slotting_notes.md, session 11).
 TEST(SlotModesTest, PBeforeContactAndDWhilePushing) {
