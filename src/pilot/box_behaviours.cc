@@ -392,6 +392,8 @@ void PushStroke::Declare(Schema* k, PushStroke* b) {
   k->Number("params.halt_within_m", &b->halt_within_m_, 0.0, 10.0);
   k->Number("params.halt_lean_ratio", &b->halt_lean_ratio_, 0.0, 1.0);
   k->Number("params.halt_light_rad", &b->halt_light_rad_, 0.0, 1.0);
+  k->Number("params.bay_half_width_m", &b->bay_.half_width_m, 0.0, 5.0);
+  k->Number("params.bay_mouth_m", &b->bay_.mouth_m, 0.0, 5.0);
   k->Number("params.align_check_m", &b->align_check_m_, 0.0, 5.0);
   k->Number("params.final_max_lean_rad", &b->final_max_lean_rad_, 0.0, 0.4);
   k->Number("params.coast_within_m", &b->coast_within_m_, 0.0, 1.0);
@@ -534,8 +536,8 @@ void PushStroke::Act(const Observation& o, double, Intent* in) {
   // (pushed on, it turns the robot off the face), and one still turned more than
   // align_yaw_rad from the path's heading: the pause is the pilot's chance to line up afresh,
   // off-centre for the turn (pushed on from where the hands are, it reaches the mouth turned).
-  const bool at_wall_end = halt_lean_ratio_ > 0.0 && (CaughtAtMouth(o, BayView{}, 1, kWallEndTouchM) > 0.0 ||
-                                                      CaughtAtMouth(o, BayView{}, -1, kWallEndTouchM) > 0.0);
+  const bool at_wall_end = halt_lean_ratio_ > 0.0 && (CaughtAtMouth(o, bay_, 1, kWallEndTouchM) > 0.0 ||
+                                                      CaughtAtMouth(o, bay_, -1, kWallEndTouchM) > 0.0);
   const bool leaning_on = halt_lean_ratio_ <= 0.0 || coasting || at_wall_end || std::abs(turn) > align_yaw_rad_ ||
                           slide_lean_max_rad_ >= halt_light_rad_ ||
                           last_slide_lean_rad_ >= halt_lean_ratio_ * slide_lean_max_rad_;

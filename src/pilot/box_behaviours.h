@@ -227,6 +227,7 @@ class PushStroke final : public Behaviour {
   // box near the bay's mouth is the stall regime (a lean near stall_pitch_rad), so one that
   // stops is halted and the pilot lines up afresh, eased or not.
   double halt_lean_ratio_ = 0.0, halt_light_rad_ = 1.0, slide_lean_max_rad_ = 0.0, last_slide_lean_rad_ = 0.0;
+  BayView bay_;  // the bay as seen, for a box against a side wall's open end
   bool slid_ = false;
   // With turn_slow_rad set, the speed wanted is divided by 1 + (turn the path wants, rad) /
   // turn_slow_rad (never below final_speed_m_s).
