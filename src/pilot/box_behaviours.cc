@@ -32,6 +32,16 @@ constexpr double kStuckSpeedMS = 0.02;
 // How quickly the pilot moves its hands toward the contact offset it wants, 1/s.
 constexpr double kShiftRatePerS = 2.0;
 
+// The arms a share f of the way from `from` to `to`, joint by joint (`out` may be `to`): a
+// phase that starts from the posture the last one left moves off it smoothly.
+void BlendArms(const std::array<std::array<double, kArmJoints>, kArms>& from,
+               const std::array<std::array<double, kArmJoints>, kArms>& to, double f,
+               std::array<std::array<double, kArmJoints>, kArms>* out) {
+  for (int a = 0; a < kArms; ++a) {
+    for (int j = 0; j < kArmJoints; ++j) (*out)[a][j] = (1.0 - f) * from[a][j] + f * to[a][j];
+  }
+}
+
 }  // namespace
 
 void PushPosture::Declare(Schema* k) {
@@ -581,9 +591,7 @@ void BackOff::Act(const Observation&, double t, Intent* in) {
   in->yaw_rad = yaw_cmd_;
   Intent back;
   posture_.Apply(0.0, 0.0, retract_, &back);
-  for (int a = 0; a < kArms; ++a) {
-    for (int j = 0; j < kArmJoints; ++j) in->arm_q_rad[a][j] = (1.0 - f) * arms0_[a][j] + f * back.arm_q_rad[a][j];
-  }
+  BlendArms(arms0_, back.arm_q_rad, f, &in->arm_q_rad);
 }
 
 void LiftBox::Declare(Schema* k, LiftBox* b) {
@@ -636,10 +644,7 @@ void ProbePush::Act(const Observation& o, double t, Intent* in) {
   std::array<double, kArms> reach{};
   reach[hand_ == "left" ? 0 : 1] = up * reach_m_;
   posture_.Apply(0.0, 0.0, 1.0, in, reach);
-  if (up >= 1.0) return;
-  for (int a = 0; a < kArms; ++a) {
-    for (int j = 0; j < kArmJoints; ++j) in->arm_q_rad[a][j] = (1.0 - up) * arms0_[a][j] + up * in->arm_q_rad[a][j];
-  }
+  if (up < 1.0) BlendArms(arms0_, in->arm_q_rad, up, &in->arm_q_rad);
 }
 
 void Nudge::Declare(Schema* k, Nudge* b) {
