@@ -237,6 +237,10 @@ int WriteRun(const RunOutput& o) {
                   {"torque_after_nm", e.torque_after_nm}});
   }
   j["switches"] = sw;
+  // The moment-feedback button's every change, as the controller received it.
+  Json fb = Json::array();
+  for (const auto& e : r.feedback_toggles) fb.push_back({{"t", e.time_s}, {"on", e.on}});
+  j["feedback_button"] = fb;
   // Bounded records that filled up (each also fails the criterion that read it); [] normally.
   Json overflows = Json::array();
   for (const auto& ov : r.report.overflows) {

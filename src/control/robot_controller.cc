@@ -127,6 +127,7 @@ void RobotController::Update(const RobotSensors& s, const HmiSample& sample, Com
     status_.watchdog_hold_s += dt;
     held_sample.arm_q_rad = hold_arm_q_;  // neutral lean and yaw, all P, arms where they were
     held_sample.seq = sample.seq;
+    held_sample.u_fb = status_.fb_button;  // a silent link presses no button
   }
   const HmiSample& h = status_.watchdog_hold ? held_sample : sample;
 
@@ -135,6 +136,14 @@ void RobotController::Update(const RobotSensors& s, const HmiSample& sample, Com
   ApplyModeChanges(h);
   for (int i = first_new_switch; i < switch_count_; ++i) switches_[i].time_s = s.time_s;
   if (dropped_before == 0 && switches_dropped_ > 0) first_dropped_switch_s_ = s.time_s;
+  if (h.u_fb != status_.fb_button) {
+    status_.fb_button = h.u_fb;
+    if (toggle_count_ < kMaxToggles) {
+      toggles_[toggle_count_++] = {s.time_s, h.u_fb};
+    } else if (toggles_dropped_++ == 0) {  // reported in summary.json's overflows
+      first_dropped_toggle_s_ = s.time_s;
+    }
+  }
 
   if (!status_.fallen && std::abs(b.theta_rad) > config_.fall_pitch_rad) {
     status_.fallen = true;
@@ -187,9 +196,12 @@ void RobotController::Update(const RobotSensors& s, const HmiSample& sample, Com
   }
   status_.moment_ext_z_nm = wrench_.moment_ext_nm().z();
   status_.force_ext_x_n = wrench_.force_x_ext_n();
-  // Eq. 23 with Eq. 26 (full or contact-only), saturated at the HMI's 20 N·m.
+  // Eq. 23 with Eq. 26 (full or contact-only), saturated at the HMI's 20 N·m; on request,
+  // only while the operator's button is on.
   status_.moment_fb_nm =
-      MomentFeedback(config_.moment, WheelYawMoment(model_.body(), s.wheel_torque_nm), status_.moment_ext_z_nm);
+      config_.moment.on_request && !status_.fb_button
+          ? 0.0
+          : MomentFeedback(config_.moment, WheelYawMoment(model_.body(), s.wheel_torque_nm), status_.moment_ext_z_nm);
 
   status_.x_des_m = sagittal_.x_des_m();
   status_.dx_des_m_s = sagittal_.dx_des_m_s();

@@ -55,6 +55,12 @@ struct SwitchEvent {
   double ref_after = 0.0;
 };
 
+// The operator's moment-feedback button changing state, as the controller received it.
+struct FeedbackToggle {
+  double time_s = 0.0;
+  bool on = false;
+};
+
 // What the controller did this step (for the log and the graders).
 struct ControllerStatus {
   BaseState base;
@@ -73,6 +79,7 @@ struct ControllerStatus {
   std::array<Eigen::Vector3d, kArms> hand_pos_m{Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};    // torso frame
   double moment_ext_z_nm = 0.0;  // M̂_zR^ext before K_fb
   double moment_fb_nm = 0.0;     // M_zH^fb sent to the operator
+  bool fb_button = false;        // the moment-feedback button as received (HmiSample::u_fb)
   double force_ext_x_n = 0.0;    // F_xR^ext (Eq. 4's contact term)
   std::array<double, kArms> arm_alpha{};
   bool watchdog_hold = false;  // link silent for > watchdog_s: holding in place
@@ -83,6 +90,7 @@ struct ControllerStatus {
 class RobotController {
  public:
   static constexpr int kMaxSwitches = 1024;  // preallocated switch log
+  static constexpr int kMaxToggles = 1024;   // preallocated feedback-button log
 
   RobotController(const RobotModel& model, const ControllerConfig& config);
 
@@ -99,6 +107,11 @@ class RobotController {
   // Switches past kMaxSwitches, not kept, and when the first of them happened.
   long switches_dropped() const { return switches_dropped_; }
   double first_dropped_switch_s() const { return first_dropped_switch_s_; }
+  // Every change of the moment-feedback button received, the first kMaxToggles of them.
+  int toggle_count() const { return toggle_count_; }
+  const FeedbackToggle& toggle(int i) const { return toggles_[i]; }
+  long toggles_dropped() const { return toggles_dropped_; }
+  double first_dropped_toggle_s() const { return first_dropped_toggle_s_; }
 
  private:
   void RecordSwitch(const SwitchEvent& e);
@@ -119,6 +132,10 @@ class RobotController {
   int switch_count_ = 0;
   long switches_dropped_ = 0;
   double first_dropped_switch_s_ = 0.0;
+  std::array<FeedbackToggle, kMaxToggles> toggles_{};
+  int toggle_count_ = 0;
+  long toggles_dropped_ = 0;
+  double first_dropped_toggle_s_ = 0.0;
   int pending_s_ = -1, pending_y_ = -1;  // index of a switch awaiting its torque_after
   double last_sagittal_torque_nm_ = 0.0, last_yaw_torque_nm_ = 0.0;
   std::uint32_t last_seq_ = 0;

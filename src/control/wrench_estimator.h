@@ -84,6 +84,9 @@ struct MomentFeedbackParams {
   double k_fb = 0.5;  // K_fb of Eq. 26; 0 turns the moment feedback off in either mode
   MomentFeedbackMode mode = MomentFeedbackMode::kContactOnly;
   double limit_nm = 20.0;  // HMI hard limit
+  // Sent only while the operator holds the moment-feedback button on (HmiSample::u_fb): the
+  // paper's pilot asked for moment feedback when it needed it (§V-C, Fig. 7). false: always.
+  bool on_request = false;
 };
 
 // M_zH^fb (Eq. 23, 26), saturated at limit_nm always; non-finite inputs give 0.

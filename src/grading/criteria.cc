@@ -135,6 +135,7 @@ void CommonMetrics::Observe(const StepView& v, double dt_s) {
   if (c.u_s == Mode::kD) time_d_s_[0] += dt_s;
   if (c.u_y == Mode::kD) time_d_s_[1] += dt_s;
   if (c.u_a == Mode::kD) time_d_s_[2] += dt_s;
+  if (c.fb_button) feedback_on_s_ += dt_s;
   watchdog_events_ = c.watchdog_events;
   watchdog_hold_s_ = c.watchdog_hold_s;
   peak_force_n_ = std::max(peak_force_n_, std::abs(v.haptic_force_n));
@@ -163,6 +164,14 @@ void CommonMetrics::Finish(const control::RobotController& ctrl, GradeReport* re
   report->metrics.emplace_back("watchdog_hold_s", watchdog_hold_s_);
   report->metrics.emplace_back("wheel_slip_peak_m_s", slip_peak_m_s_);
   report->metrics.emplace_back("wheel_slip_time_s", slip_time_s_);
+  // The moment-feedback button (summary.json's feedback_button lists each change).
+  report->metrics.emplace_back("feedback_toggles", static_cast<double>(ctrl.toggle_count() + ctrl.toggles_dropped()));
+  report->metrics.emplace_back("feedback_on_time_s", feedback_on_s_);
+  report->metrics.emplace_back("feedback_on_share", time_s_ > 0.0 ? feedback_on_s_ / time_s_ : 0.0);
+  if (ctrl.toggles_dropped() > 0) {
+    report->overflows.push_back({"feedback_button_log", control::RobotController::kMaxToggles, ctrl.toggles_dropped(),
+                                 ctrl.first_dropped_toggle_s()});
+  }
 
   char buf[200];
   // The operator never receives more than the HMI's limits.

@@ -86,6 +86,7 @@ class CommonMetrics {
   std::array<Wheel, 2> wheels_{};
   int floor_geom_ = -1;
   double slip_peak_m_s_ = 0.0, slip_time_s_ = 0.0;
+  double feedback_on_s_ = 0.0;  // the moment-feedback button held on
 };
 
 }  // namespace dlmsim::grading

@@ -91,13 +91,14 @@ PilotSpec LoadPilotFile(const std::string& path) {
     if (!ph.IsMap()) throw InputError(where + ": phase: expected a mapping with behaviour, modes, params, until");
     PhaseSpec p;
     p.where = where;
-    std::string s_mode = "-", y_mode = "-", a_mode = "-";
+    std::string s_mode = "-", y_mode = "-", a_mode = "-", fb_button = "-";
     Schema k;
     k.String("name", &p.name);
     k.String("behaviour", &p.behaviour);
     k.Enum("modes.s", &s_mode, {"P", "D"});
     k.Enum("modes.y", &y_mode, {"P", "D"});
     k.Enum("modes.a", &a_mode, {"P", "D"});
+    k.Enum("modes.fb", &fb_button, {"on", "off"});  // the moment-feedback button
     k.String("next", &p.next);
     DeclareUntil(&k, "until", &p.until);
     k.ApplyDocument(ph, path, {"params", "branches"});  // params are the behaviour's to check
@@ -121,6 +122,7 @@ PilotSpec LoadPilotFile(const std::string& path) {
     p.s = s_mode[0];
     p.y = y_mode[0];
     p.a = a_mode[0];
+    p.fb = fb_button == "-" ? '-' : (fb_button == "on" ? '1' : '0');
     MakeBehaviour(p.behaviour, params, path, where, spec.settings);  // validates the params
     spec.phases.push_back(p);
     spec.params.push_back(params ? YAML::Clone(params) : YAML::Node());
@@ -195,6 +197,9 @@ void ScriptedPilot::StartPhase(int i, const Observation& obs) {
   want_s_ = s;
   want_y_ = y;
   want_a_ = a;
+  const bool fb = p.fb == '-' ? want_fb_ : p.fb == '1';
+  if (fb != want_fb_) want_since_s_[3] = obs.time_s;
+  want_fb_ = fb;
   behaviours_[i]->Start(obs);
 }
 
@@ -300,6 +305,7 @@ void ScriptedPilot::Act(const Observation& obs, Intent* intent) {
   if (obs.time_s - want_since_s_[0] >= lat) in.u_s = want_s_;
   if (obs.time_s - want_since_s_[1] >= lat) in.u_y = want_y_;
   if (obs.time_s - want_since_s_[2] >= lat) in.u_a = want_a_;
+  if (obs.time_s - want_since_s_[3] >= lat) in.u_fb = want_fb_;
   held_ = in;
   *intent = in;
 }

@@ -104,6 +104,7 @@ struct PhaseSpec {
   std::string name;
   std::string behaviour;
   char s = '-', y = '-', a = '-';  // 'P', 'D', or '-' to keep the previous phase's mode
+  char fb = '-';                   // the moment-feedback button: '1' on, '0' off, '-' as it was
   Until until;
   std::string next;     // phase to go to when `until` holds (default: the following one)
   int next_index = -1;  // resolved: −1 the following phase
@@ -165,8 +166,9 @@ class ScriptedPilot final : public Pilot {
   int jam_streak_ = 0;
   double jam_box_x_ = 0.0, jam_box_y_ = 0.0;
   Mode want_s_ = Mode::kP, want_y_ = Mode::kP, want_a_ = Mode::kP;
-  double want_since_s_[3] = {0.0, 0.0, 0.0};
-  Intent held_;  // last intent (modes latch through the trigger latency)
+  bool want_fb_ = false;
+  double want_since_s_[4] = {0.0, 0.0, 0.0, 0.0};  // s, y, a, the feedback button
+  Intent held_;                                    // last intent (modes latch through the trigger latency)
   std::string done_name_ = "done";
 };
 

@@ -23,6 +23,7 @@ void DeclareCommon(Schema* k, Scenario* s) {
   k->Number("link.outage_duration_s", &s->link.outage_duration_s, 0.0, 3600.0);
   k->Number("feedback.moment_gain", &s->feedback.moment_gain, 0.0, 10.0);
   k->Enum("feedback.moment_mode", &s->feedback.moment_mode, {"full", "contact_only"});
+  k->Enum("feedback.moment_switch", &s->feedback.moment_switch, {"always", "button"});
   k->Number("feedback.force_gain", &s->feedback.force_gain, -10.0, 10.0);
   k->Bool("feedback.force_contact_term", &s->feedback.force_contact_term);
   k->String("pilot", &s->pilot);

@@ -31,6 +31,8 @@ struct LinkConfig {
 struct FeedbackConfig {
   double moment_gain = 0.5;  // K_fb (Eq. 26); 0 turns moment feedback off
   std::string moment_mode = "contact_only";
+  // "always", or "button": M_zH^fb only while the operator's moment-feedback button is on.
+  std::string moment_switch = "always";
   double force_gain = 1.0;  // scales Eq. 4's DCM term; < 0 flips it (§V-C's sign, docs/carry_notes.md)
   bool force_contact_term = false;
 };

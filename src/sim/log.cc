@@ -90,6 +90,8 @@ const LogColumn kColumns[] = {
     {"interaction_fx_n", [](const S& s) { return BarWrench(s, 0); }},
     {"interaction_fy_n", [](const S& s) { return BarWrench(s, 1); }},
     {"latched", [](const S& s) { return HasBar(s) && world::Latched(s.m, *s.scene) ? 1.0 : 0.0; }},
+    // The operator's moment-feedback button as the controller received it (1 on).
+    {"u_fb", [](const S& s) { return s.c->fb_button ? 1.0 : 0.0; }},
     // The scripted pilot's phase: an index into summary.json's pilot_phases (−1: none).
     {"pilot_phase", [](const S& s) { return static_cast<double>(s.pilot_phase); }},
 };

@@ -92,6 +92,7 @@ Simulation::Simulation(const scenario::Scenario& s, const Paths& paths, const Si
   cc.moment.mode =
       s.feedback.moment_mode == "full" ? control::MomentFeedbackMode::kFull : control::MomentFeedbackMode::kContactOnly;
   cc.moment.i_zh = hmi_.body().yaw_inertia;
+  cc.moment.on_request = s.feedback.moment_switch == "button";
   cc.watchdog_s = s.watchdog_s;
   cc.loco.yaw_omega_n = s.yaw_omega_n;
   controller_ = std::make_unique<control::RobotController>(robot_model_, cc);
@@ -352,6 +353,7 @@ RunResult Simulation::Finish(const std::string& error, const char* settled) {
   ReportLinkOverflow("link_downlink", link_.downlink(), &r.report);
   r.verdict = grading::Decide(scenario_.expect, r.report);
   for (int i = 0; i < controller_->switch_count(); ++i) r.switches.push_back(controller_->switch_event(i));
+  for (int i = 0; i < controller_->toggle_count(); ++i) r.feedback_toggles.push_back(controller_->toggle(i));
   return r;
 }
 

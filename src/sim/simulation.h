@@ -60,6 +60,7 @@ struct RunResult {
   // nothing of the run should be put under a final name.
   bool output_failed = false;
   std::vector<control::SwitchEvent> switches;
+  std::vector<control::FeedbackToggle> feedback_toggles;  // the moment-feedback button's
 };
 
 struct SimOptions {

@@ -8,6 +8,7 @@
 #include <numbers>
 #include <string>
 #include <tuple>
+#include <vector>
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -119,6 +120,35 @@ TEST_F(PilotFileTest, PhasesLoopUntilABranchLeaves) {
   EXPECT_EQ(seen, "abababac");
 }
 
+// The moment-feedback button is a trigger like the modes: pressed when a phase says `fb: on`,
+// held through phases that do not say, released at `fb: off`, each after the pilot's trigger
+// latency.
+TEST_F(PilotFileTest, TheFeedbackButtonIsPressedAndReleasedByPhase) {
+  const std::string file =
+      "settings: {trigger_latency_s: 0.1}\n"
+      "phases:\n"
+      "  - {name: a, behaviour: hold, until: {elapsed_s: 1}}\n"
+      "  - {name: b, behaviour: hold, modes: {fb: on}, until: {elapsed_s: 1}}\n"
+      "  - {name: c, behaviour: hold, modes: {s: D}, until: {elapsed_s: 1}}\n"
+      "  - {name: d, behaviour: hold, modes: {fb: off}}\n";
+  const PilotSpec spec = LoadPilotFile(Write(file));
+  ScriptedPilot pilot(spec, spec.settings, 1);
+  Observation o;
+  Intent in;
+  std::vector<double> edges;  // when u_fb changed
+  bool last = false;
+  for (int i = 0; i <= 4000; ++i) {
+    o.time_s = 0.001 * i;
+    pilot.Act(o, &in);
+    if (in.u_fb != last) edges.push_back(o.time_s);
+    last = in.u_fb;
+  }
+  ASSERT_EQ(edges.size(), 2u);
+  EXPECT_NEAR(edges[0], 1.1, 0.0015);  // b starts at 1 s, pressed 0.1 s later
+  EXPECT_NEAR(edges[1], 3.1, 0.0015);  // held through c, released 0.1 s into d
+  EXPECT_FALSE(in.u_fb);
+}
+
 // The pilot remembers its jams: a push that stalls a second time with the box where the
 // first stall left it takes the `jams_here_at_least: 2` branch; a box that moved 5 cm in
 // between starts the count again, so the push is tried once more.
@@ -217,6 +247,7 @@ TEST_F(PilotFileTest, ParametersAreCheckedWithTheirLines) {
   EXPECT_THAT(Error("phases:\n  - behaviour: hold\n    modes: {s: P, s: D}\n"),
               HasSubstr(":3: modes.s: duplicate key"));
   EXPECT_THAT(Error("phases:\n  - behaviour: hold\n    modes: {s: X}\n"), HasSubstr("modes.s"));
+  EXPECT_THAT(Error("phases:\n  - behaviour: hold\n    modes: {fb: maybe}\n"), HasSubstr(":3: modes.fb"));
   EXPECT_THAT(Error("phases:\n  - behaviour: hold\n    until: {forever: 1}\n"), HasSubstr("until.forever"));
   EXPECT_THAT(Error("settings:\n  reaction_delay_s: .nan\nphases:\n  - behaviour: hold\n"),
               HasSubstr(":2: settings.reaction_delay_s"));

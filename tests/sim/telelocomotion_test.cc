@@ -79,6 +79,39 @@ TEST(TelelocomotionTest, WatchdogHoldsTheRobotThroughAnOutageAndTheRunGoesOn) {
   EXPECT_LT(worst, 0.05);
 }
 
+// The moment-feedback button as the controller keeps it: each change received is logged
+// with its time; a link gone silent (the watchdog's hold) presses no button, so the state
+// holds through it; and on request (MomentFeedbackParams::on_request) nothing is sent while it
+// is off, whatever the estimate says.
+TEST(TelelocomotionTest, TheFeedbackButtonIsLoggedAndHeldThroughASilentLink) {
+  const control::RobotModel model = control::RobotModel::FromUrdfFile(dlmsim::testing::UrdfPath());
+  control::ControllerConfig cfg = control::DefaultControllerConfig(model);
+  cfg.moment.on_request = true;
+  cfg.moment.mode = control::MomentFeedbackMode::kFull;  // M_zR alone gives a moment to send
+  control::RobotController ctrl(model, cfg);
+  RobotSensors s;
+  s.wheel_torque_nm = {0.5, -0.5};
+  ctrl.Reset(s);
+  HmiSample h;
+  Command c;
+  HapticFeedback fb;
+  double sent_off = 0.0, sent_on = 0.0;
+  for (int i = 1; i <= 600; ++i) {
+    s.time_s = 0.001 * i;
+    if (i <= 300) h.seq = static_cast<std::uint32_t>(i);  // from 0.3 s on the link is silent
+    h.u_fb = i >= 100 && i < 450;                         // pressed at 0.1 s; let go at 0.45 s, in the hold: unheard
+    ctrl.Update(s, h, &c, &fb);
+    (ctrl.status().fb_button ? sent_on : sent_off) += std::abs(fb.moment_z_nm);
+  }
+  ASSERT_EQ(ctrl.toggle_count(), 1);
+  EXPECT_TRUE(ctrl.toggle(0).on);
+  EXPECT_NEAR(ctrl.toggle(0).time_s, 0.1, 1e-9);
+  EXPECT_TRUE(ctrl.status().watchdog_hold);
+  EXPECT_TRUE(ctrl.status().fb_button);
+  EXPECT_EQ(sent_off, 0.0);
+  EXPECT_GT(sent_on, 0.0);
+}
+
 TEST(TelelocomotionTest, RandomOperatorInputsNeverExceedTheHapticLimits) {
   const control::RobotModel model = control::RobotModel::FromUrdfFile(dlmsim::testing::UrdfPath());
   control::RobotController ctrl(model, control::DefaultControllerConfig(model));
