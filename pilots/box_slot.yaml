@@ -14,11 +14,14 @@
 #    pitches on it (the stall below),
 #    and the box is not yet near the bay (a jam there, at the mouth or the backrest, only
 #    ends the stroke);
-#  - probe: leaning gently (0.06 rad) it reaches the right hand 12 cm further into the face,
-#    then the left. If the box stays still and the felt contact moment exceeds 1 N·m, that
-#    hand bears the load: the box is held on that side. If the box moves the probe stops.
-#    Without moment feedback (feedback.moment_gain: 0) the probe feels nothing and the pilot
-#    falls back on its visual retry loop (release, back off, line up, push again);
+#  - probe: it asks for moment feedback (the HMI's button, modes.fb: on; paper §V-C: the
+#    pilot asked for it only when it needed it) and, leaning gently (0.06 rad), reaches the
+#    right hand 12 cm further into the face, then the left. If the box stays still and the
+#    felt contact moment exceeds 1 N·m, that hand bears the load: the box is held on that
+#    side. If the box moves the probe stops. Either way it switches the feedback off again
+#    (fb: off in the phases after a probe). Without moment feedback (feedback.moment_gain: 0)
+#    the probe feels nothing and the pilot falls back on its visual retry loop (release,
+#    back off, line up, push again);
 #  - dislodge, once it knows which corner is held: back off, go round to the box's side on
 #    the held side, nudge the box ~12 cm sideways away from the obstacle (π_s(D), hands
 #    centred on the side face), back away, line up behind it again and carry on slotting.
@@ -96,7 +99,7 @@ phases:
     next: release
   - name: probe_right
     behaviour: probe_push
-    modes: {s: D}
+    modes: {s: D, fb: on}
     params: {hand_spread_m: -0.09, hand_down_m: 0.55, hand: right, reach_m: 0.12, ramp_s: 1.0, lean_rad: 0.06}
     branches:
       - {when: {moment_above_nm: 1.0, box_still_s: 1.0}, next: held_right_ease}
@@ -113,7 +116,7 @@ phases:
     next: release
   - name: held_right_ease
     behaviour: back_off
-    modes: {s: D}
+    modes: {s: D, fb: off}
     params: {ease_s: 0.6, retract_s: 0.5, retract: 0.9, speed_m_s: 0.0, hand_spread_m: -0.09, hand_down_m: 0.55}
     until: {elapsed_s: 1.1}
   - name: held_right_back
@@ -153,7 +156,7 @@ phases:
     next: push
   - name: held_left_ease
     behaviour: back_off
-    modes: {s: D}
+    modes: {s: D, fb: off}
     params: {ease_s: 0.6, retract_s: 0.5, retract: 0.9, speed_m_s: 0.0, hand_spread_m: -0.09, hand_down_m: 0.55}
     until: {elapsed_s: 1.1}
   - name: held_left_back
@@ -407,7 +410,7 @@ phases:
     next: back_off
   - name: release
     behaviour: back_off
-    modes: {s: D}
+    modes: {s: D, fb: off}
     params: {ease_s: 0.6, retract_s: 0.5, retract: 0.9, speed_m_s: 0.0, hand_spread_m: -0.09, hand_down_m: 0.55}
     until: {elapsed_s: 1.1}
   - name: back_off

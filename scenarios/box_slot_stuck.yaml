@@ -1,10 +1,10 @@
 # Stuck box (paper Fig. 7): box slotting at destination 1 (as box_slot_d1_10.5kg) with an
 # obstacle the pilot cannot see: a short fixed rail (a horizontal capsule, models/scene_box.xml,
 # 14–24 cm up so the wheels pass under it) just beyond the box's far face, overlapping its
-# right edge by 2 cm, so the first push jams the box's far right corner on it. With moment
-# feedback on (contact-only, as the paper's operator asked for it) the pilot's one-hand probe
-# feels which side is held and it nudges the box off the rail before slotting on
-# (pilots/box_slot.yaml). Graded as destination 1 and on feedback_fidelity: the felt moment
+# right edge by 2 cm, so the first push jams the box's far right corner on it. Moment feedback
+# is on request, as the paper's operator asked for it (§V-C, Eq. 26: K_fb 0.5, contact-only,
+# moment_switch: button): the pilot presses the button for its one-hand probe, feels which side
+# is held, lets go, and nudges the box off the rail before slotting on (pilots/box_slot.yaml). Graded as destination 1 and on feedback_fidelity: the felt moment
 # must follow the true one (the probe straightens the arm onto its elbow stop, which the
 # estimator weights out). The ablation without moment feedback: box_slot_stuck_no_moment.yaml.
 name: box_slot_stuck
@@ -17,7 +17,7 @@ pilot: pilots/box_slot.yaml
 # the feedback_fidelity criterion's force error is 24 % RMS at seed 3 (limit 20 %); issue 18
 # reworks this scenario.
 operator: {motor_noise_rad: 0.0, sway_rad: 0.0}
-feedback: {moment_gain: 1.0, moment_mode: contact_only}
+feedback: {moment_gain: 0.5, moment_mode: contact_only, moment_switch: button}
 world:
   box:
     mass_kg: 10.5

@@ -1,5 +1,5 @@
 # Ablation of box_slot_stuck (paper Fig. 7): the same pilot, box and hidden obstacle with moment
-# feedback off. The probe feels nothing, so the pilot never learns which corner is held; it
+# feedback off (K_fb 0: the pilot's button does nothing). The probe feels nothing, so the pilot never learns which corner is held; it
 # keeps to its visual retry loop (back off, line up, push again) and the box stays caught on
 # the rail: not slotted by the time limit, with the robot still upright.
 name: box_slot_stuck_no_moment
@@ -12,7 +12,7 @@ pilot: pilots/box_slot.yaml
 # the feedback_fidelity criterion's force error is 24 % RMS at seed 3 (limit 20 %); issue 18
 # reworks this scenario.
 operator: {motor_noise_rad: 0.0, sway_rad: 0.0}
-feedback: {moment_gain: 0.0, moment_mode: contact_only}
+feedback: {moment_gain: 0.0, moment_mode: contact_only, moment_switch: button}
 world:
   box:
     mass_kg: 10.5

@@ -206,7 +206,7 @@ TEST(SlotModesTest, PBeforeContactAndDWhilePushing) {
 }
 
 // Paper Fig. 7: a hidden obstacle catches the box's corner. Feeling the contact moment when it
-// probes with one hand, the pilot learns which side is held, nudges the box off and slots it;
+// probes with one hand (moment feedback on request, K_fb 0.5), the pilot learns which side is held, nudges the box off and slots it;
 // without moment feedback the same pilot feels nothing and the box stays caught (the robot
 // upright, so the difference is the feedback, not a fall).
 TEST(StuckBoxTest, FeelingTheMomentFreesTheBox) {
@@ -216,6 +216,11 @@ TEST(StuckBoxTest, FeelingTheMomentFreesTheBox) {
   EXPECT_FALSE(off.error) << off.error_reason;
   EXPECT_EQ(on.verdict.verdict, "pass") << on.verdict.reason;
   EXPECT_GT(Metric(on, "peak_haptic_moment_nm"), 1.0);
+  // It asked for the moment only to probe (paper §V-C): the button pressed and released, on for
+  // at most 30 % of the run (issue 18).
+  EXPECT_GE(Metric(on, "feedback_toggles"), 2.0);
+  EXPECT_GT(Metric(on, "feedback_on_time_s"), 0.0);
+  EXPECT_LE(Metric(on, "feedback_on_share"), 0.3);
   // What the pilot felt is the box's true moment on the hands (the criterion: r ≥ 0.8, hand-force
   // error ≤ 20 % RMS), not an artefact of the probe's straight arm.
   EXPECT_TRUE(Crit(on, "feedback_fidelity").pass) << Crit(on, "feedback_fidelity").reason;
