@@ -25,10 +25,10 @@
 #  - dislodge, once it knows which corner is held: back off, go round to the box's side on
 #    the held side, nudge the box ~12 cm sideways away from the obstacle (π_s(D), hands
 #    centred on the side face), back away, line up behind it again and carry on slotting.
-#    The paper's operator lifted the box; here the rubber hands' friction (0.7,
-#    docs/contact_physics.md) bounds the lift at ≈ 20 N (≈ 15 N measured), which cannot free a
-#    corner caught on a fixed obstacle (docs/stuck_box_notes.md), so the informed strategy is
-#    the sideways nudge.
+#    The paper's operator lifted the box; here the hands' friction bounds the lift at ≈ 10 N
+#    (the model's 0.3) or ≈ 20 N (a rubber pad's 0.7, docs/contact_physics.md), which cannot
+#    free a corner caught on a fixed obstacle (docs/stuck_box_notes.md), so the informed
+#    strategy is the sideways nudge.
 # A box caught at the bay's mouth (human variability puts it there misaligned: shifted
 # sideways or turned, a front corner or edge on a side wall's open end):
 #  - stall: pushing in π_s(D) the box has not moved for 1 s while the robot pitches beyond

@@ -31,8 +31,10 @@
 #    overspeed_ease_rad_s, down to upright: the slow PI alone was still leaning when the box
 #    hit the backrest or a wall's end, the wheels spun and the robot fell over the box;
 #  - the arm lift (lift_m): the hands are raised as the robot pitches and lift once the pilot
-#    leans in, and stay lifted for the push; the rubber hands' friction carries ≈ 15 N up
-#    (docs/contact_physics.md), a fifth less push and lean to slide the 10.5 kg box;
+#    leans in, and stay lifted for the push. Held on the face, the rubber hands' friction would
+#    carry ≈ 15 N up (docs/contact_physics.md), a fifth less push and lean; in the closed loop
+#    the raised hands slide up to the box's top edge within half a second and push there, and
+#    the measured lift averages near zero (lift_force_mean_n; docs/slotting_notes.md, session 14);
 #  - steering: the robot's heading leads the box toward the path's heading (angle_gain: the
 #    paper's "forward movement at a slight angle", π_y(P)), and the hands move along the face
 #    and one pushes out — the r-adjustment of Fig. 5D/E (shift_gain_m_per_rad: right of the
