@@ -36,6 +36,7 @@ void DeclareCommon(Schema* k, Scenario* s) {
   k->Bool("controller.apply_switch_resets", &s->apply_switch_resets);
   k->Number("controller.watchdog_s", &s->watchdog_s, 0.005, 10.0);
   k->Number("controller.yaw_omega_n", &s->yaw_omega_n, 1.0, 60.0);
+  k->Vec3("controller.arm_stiffness_n_m", &s->arm_stiffness_n_m, 1.0, 2000.0);
   k->Number("safety.runaway_qvel", &s->runaway_qvel, 1.0, 1e6);
   k->Number("debug.kick_at_s", &s->debug_kick_at_s, -1.0, 3600.0);
   k->Number("debug.kick_rad_s", &s->debug_kick_rad_s, -1e9, 1e9);

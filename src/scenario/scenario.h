@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "control/impedance.h"
 #include "core/schema.h"
 #include "grading/criteria.h"
 #include "grading/verdict.h"
@@ -59,6 +60,10 @@ struct Scenario {
   // controller.yaw_omega_n: PD_yaw bandwidth, rad/s. Stiff (the default) so a pushed box
   // cannot drag the heading round; a compliant follower carrying a bar turns with it.
   double yaw_omega_n = 25.0;
+  // controller.arm_stiffness_n_m: π_A(D)'s Cartesian stiffness K_x (Eq. 14), the diagonal in
+  // the torso frame (x forward, y left, z up), N/m.
+  std::array<double, 3> arm_stiffness_n_m{control::ImpedanceParams{}.kx_n_m.x(), control::ImpedanceParams{}.kx_n_m.y(),
+                                          control::ImpedanceParams{}.kx_n_m.z()};
   // safety.runaway_qvel: |qvel| bound (rad/s or m/s). Far above anything physical here (an
   // unloaded wheel of a fallen robot spins up to a few hundred rad/s under full torque).
   double runaway_qvel = 2000.0;

@@ -95,6 +95,8 @@ Simulation::Simulation(const scenario::Scenario& s, const Paths& paths, const Si
   cc.moment.on_request = s.feedback.moment_switch == "button";
   cc.watchdog_s = s.watchdog_s;
   cc.loco.yaw_omega_n = s.yaw_omega_n;
+  cc.manipulation.impedance.kx_n_m =
+      Eigen::Vector3d(s.arm_stiffness_n_m[0], s.arm_stiffness_n_m[1], s.arm_stiffness_n_m[2]);
   controller_ = std::make_unique<control::RobotController>(robot_model_, cc);
 
   plant_->ReadSensors(&sensors_);

@@ -110,6 +110,11 @@ TEST_F(ScenarioTest, ShippedScenarioKeepsDefaultsForKeysItOmits) {
   EXPECT_DOUBLE_EQ(s.link.delay_ms, d.link.delay_ms);
   EXPECT_DOUBLE_EQ(s.link.loss, d.link.loss);
   EXPECT_EQ(s.world.obstacle_pose, d.world.obstacle_pose);
+  EXPECT_EQ(s.feedback.moment_switch, "always");
+  // The arms' π_A(D) stiffness is the controller's own unless a scenario sets it.
+  const control::ImpedanceParams impedance;
+  EXPECT_EQ(s.arm_stiffness_n_m,
+            (std::array<double, 3>{impedance.kx_n_m.x(), impedance.kx_n_m.y(), impedance.kx_n_m.z()}));
   EXPECT_TRUE(s.expect.verdict.empty());
 }
 
@@ -133,9 +138,10 @@ TEST_F(ScenarioTest, NameFallsBackToTheFileStem) {
 // --- overrides ---------------------------------------------------------------------------
 
 TEST_F(ScenarioTest, OverridesChangeValues) {
-  const Scenario s = LoadScenario(
-      kShipped, {"world.box.mass_kg=7.5", "world.slot.pose=[2.1,0.7,25]", "seed=42", "link.delay_ms=120",
-                 "feedback.moment_mode=full", "feedback.force_contact_term=true", "expect.failing=[drift]"});
+  const Scenario s =
+      LoadScenario(kShipped, {"world.box.mass_kg=7.5", "world.slot.pose=[2.1,0.7,25]", "seed=42", "link.delay_ms=120",
+                              "feedback.moment_mode=full", "feedback.force_contact_term=true", "expect.failing=[drift]",
+                              "feedback.moment_switch=button", "controller.arm_stiffness_n_m=[80,80,180]"});
   EXPECT_DOUBLE_EQ(s.world.box.mass_kg, 7.5);
   EXPECT_EQ(s.world.slot_pose, (std::array<double, 3>{2.1, 0.7, 25.0}));
   EXPECT_EQ(s.seed, 42u);
@@ -143,6 +149,8 @@ TEST_F(ScenarioTest, OverridesChangeValues) {
   EXPECT_EQ(s.feedback.moment_mode, "full");
   EXPECT_TRUE(s.feedback.force_contact_term);
   EXPECT_EQ(s.expect.failing, (std::vector<std::string>{"drift"}));
+  EXPECT_EQ(s.feedback.moment_switch, "button");
+  EXPECT_EQ(s.arm_stiffness_n_m, (std::array<double, 3>{80.0, 80.0, 180.0}));
   // Keys not overridden keep the file's values.
   EXPECT_DOUBLE_EQ(s.world.box.friction, 0.35);
   EXPECT_EQ(s.world.box.pose, (std::array<double, 3>{3.0, -2.0, 0.0}));
@@ -319,6 +327,13 @@ TEST_F(ScenarioTest, BadEnumNamesTheOptions) {
 TEST_F(ScenarioTest, Vec3OfWrongLengthIsRejected) {
   EXPECT_THAT(LoadError(std::string(kHeader) + "world:\n  robot:\n    pose: [0, 0]\n"),
               StartsWith(At(5, "world.robot.pose")));
+}
+
+TEST_F(ScenarioTest, ArmStiffnessAndMomentSwitchAreChecked) {
+  EXPECT_THAT(LoadError(std::string(kHeader) + "controller:\n  arm_stiffness_n_m: [80, 0, 180]\n"),
+              HasSubstr(":4: controller.arm_stiffness_n_m[1]: expected a finite number in [1, 2000], got '0'"));
+  EXPECT_THAT(LoadError(std::string(kHeader) + "feedback:\n  moment_switch: sometimes\n"),
+              StartsWith(At(4, "feedback.moment_switch")));
 }
 
 TEST_F(ScenarioTest, HandFrictionOutOfRangeIsRejected) {
