@@ -56,6 +56,8 @@ void Settings::Declare(Schema* k) {
   k->Number("grading.time_limit_s", &time_limit_s, -1.0, 3600.0);
   k->Number("grading.turn_beyond_deg", &turn_beyond_deg, -1.0, 3600.0);
   k->Number("grading.heading_jump_deg", &heading_jump_deg, 0.0, 360.0);
+  k->Number("grading.felt_moment_nm", &felt_moment_nm, 0.0, 100.0);
+  k->Number("grading.freed_m", &freed_m, 0.0, 10.0);
   k->Bool("grading.fidelity", &fidelity);
   fidelity_limits.Declare(k);
 }
@@ -147,6 +149,16 @@ void BoxSlot::Observe(const grading::StepView& v) {
   speed_[static_cast<std::size_t>(speed_n_ % static_cast<long>(speed_.size()))] = speed;
   if (speed >= s_.rest_speed_m_s) box_moved_s_ = t_s_;
   ++speed_n_;
+  // Felt held, then freed: the operator's first felt moment past the threshold, and the box
+  // moving freed_m from where it was then.
+  if (felt_at_s_ < 0.0 && std::abs(v.haptic_moment_nm) > s_.felt_moment_nm) {
+    felt_at_s_ = t_s_;
+    felt_box_[0] = bq[0];
+    felt_box_[1] = bq[1];
+  } else if (felt_at_s_ >= 0.0 && freed_at_s_ < 0.0 &&
+             std::hypot(bq[0] - felt_box_[0], bq[1] - felt_box_[1]) >= s_.freed_m) {
+    freed_at_s_ = t_s_;
+  }
   if (has_last_) box_path_m_ += std::hypot(bq[0] - box_last_[0], bq[1] - box_last_[1]);
   box_last_[0] = bq[0];
   box_last_[1] = bq[1];
@@ -307,6 +319,8 @@ void BoxSlot::Finish(const control::RobotController& ctrl, grading::GradeReport*
   r->metrics.emplace_back("box_final_yaw_err_deg", yaw_err_deg);
   r->metrics.emplace_back("max_abs_pitch_rad", upright_.max_pitch_rad());
   r->metrics.emplace_back("stuck_time_s", stuck_time_s_);
+  r->metrics.emplace_back("felt_moment_at_s", felt_at_s_);
+  r->metrics.emplace_back("freed_after_felt_s", freed_at_s_ >= 0.0 ? freed_at_s_ - felt_at_s_ : -1.0);
   r->metrics.emplace_back("yaw_d_turn_max_deg", turn_max_deg);
   r->metrics.emplace_back("yaw_stop_jump_max_deg", jump_max_deg);
   r->metrics.emplace_back("contact_time_s", contact_.contact_time_s());

@@ -30,6 +30,11 @@ struct Settings {
   // heading_jump_deg (Eq. 12).
   double turn_beyond_deg = -1.0;
   double heading_jump_deg = 1.0;
+  // The stuck box (Fig. 7): the felt moment that counts as feeling the box held (the
+  // operator's haptic moment, as pilots/box_slot.yaml's probe judges it), and how far the box
+  // must then move to count as freed (freed_after_felt_s).
+  double felt_moment_nm = 1.0;
+  double freed_m = 0.05;
   bool fidelity = false;  // also grade feedback_fidelity (as box_push does)
   box::FidelityLimits fidelity_limits;
   void Declare(Schema* k);
@@ -73,6 +78,10 @@ class BoxSlot final : public TaskOf<Settings> {
   double box_last_[2] = {0.0, 0.0}, robot_last_[2] = {0.0, 0.0};
   double box_path_m_ = 0.0, robot_path_m_ = 0.0;
   double stuck_time_s_ = 0.0;
+  // The first felt moment above felt_moment_nm (< 0: none), where the box was then, and when
+  // it had moved freed_m from there (< 0: not yet).
+  double felt_at_s_ = -1.0, freed_at_s_ = -1.0;
+  double felt_box_[2] = {0.0, 0.0};
   bool touched_ = false;  // the hands have touched the box
   double before_contact_s_ = 0.0, before_contact_p_s_ = 0.0, in_contact_s_ = 0.0, in_contact_d_s_ = 0.0;
   box::ContactFidelity contact_;

@@ -118,13 +118,15 @@ class SlotGraderTest : public ::testing::Test {
   }
 
   // `seconds` of steps with the state held; the clock advances one physics step per view.
+  double haptic_moment_nm_ = 0.0;  // what the operator feels, for the steps Observe makes
+
   void Observe(Task* g, double seconds) {
     mjData* d = plant_->mutable_data();
     const long n = std::lround(seconds / plant_->model()->opt.timestep);
     for (long i = 0; i < n; ++i) {
       d->time += plant_->model()->opt.timestep;
-      StepView v{
-          plant_->model(), d, &plant_->index(), &world_, &status_, 0.0, 0.0, world::RobotTruePose(d, plant_->index())};
+      StepView v{plant_->model(), d,   &plant_->index(),  &world_,
+                 &status_,        0.0, haptic_moment_nm_, world::RobotTruePose(d, plant_->index())};
       g->Observe(v);
     }
   }
@@ -336,6 +338,36 @@ TEST_F(SlotGraderTest, StuckTimeCountsPushingWhileTheBoxStandsStill) {
   // The estimate is scored only where the controller's contact state matches the truth.
   EXPECT_NEAR(Metric(r, "contact_state_agreement"), 0.2 / 0.5, 1e-6);
   EXPECT_FALSE(Crit(r, "box_in_slot").pass);  // the box is at the robot, not in the slot
+}
+
+// The stuck box's clock (Fig. 7): from the operator's first felt moment past
+// grading.felt_moment_nm to the box moving grading.freed_m from where it was then. A felt
+// moment under the threshold, or a box that moves less, starts and stops nothing.
+TEST_F(SlotGraderTest, FreedAfterFeltTimesTheBoxFromTheFirstFeltMoment) {
+  const auto g = MakeTask();
+  PlaceBox(-1.0, 0.0, 0.0);
+  haptic_moment_nm_ = 0.9;  // under the 1 N·m threshold
+  Observe(g.get(), 0.5);
+  haptic_moment_nm_ = -1.5;  // felt at 0.501 s
+  Observe(g.get(), 0.5);
+  haptic_moment_nm_ = 0.0;
+  PlaceBox(-0.96, 0.0, 0.0);  // 4 cm: not yet freed
+  Observe(g.get(), 0.5);
+  PlaceBox(-0.94, 0.0, 0.0);  // 6 cm: freed at 1.501 s
+  Observe(g.get(), 0.5);
+  const GradeReport r = Finish(g.get());
+  EXPECT_NEAR(Metric(r, "felt_moment_at_s"), 0.501, 1e-9);
+  EXPECT_NEAR(Metric(r, "freed_after_felt_s"), 1.0, 1e-9);
+
+  const auto never = MakeTask();  // nothing felt: neither clock starts
+  PlaceBox(-1.0, 0.0, 0.0);
+  haptic_moment_nm_ = 0.5;
+  Observe(never.get(), 0.2);
+  PlaceBox(-0.5, 0.0, 0.0);
+  Observe(never.get(), 0.2);
+  const GradeReport n = Finish(never.get());
+  EXPECT_EQ(Metric(n, "felt_moment_at_s"), -1.0);
+  EXPECT_EQ(Metric(n, "freed_after_felt_s"), -1.0);
 }
 
 // The push metrics (push_metrics.h) count a step as pushed only in π_s(D) with a hand on the
