@@ -21,7 +21,10 @@
 #    side. If the box moves the probe stops. Either way it switches the feedback off again
 #    (fb: off in the phases after a probe). Without moment feedback (feedback.moment_gain: 0)
 #    the probe feels nothing and the pilot falls back on its visual retry loop (release,
-#    back off, line up, push again);
+#    back off, line up, push again); when the box jams again where it jammed before (the
+#    pilot remembers, jams_here_at_least), it tries the side nudges below blind, in its own
+#    order: from the right at the second jam there, from the left at the third. With
+#    feedback it knows the side at the first;
 #  - dislodge, once it knows which corner is held: back off, go round to the box's side on
 #    the held side, nudge the box ~12 cm sideways away from the obstacle (π_s(D), hands
 #    centred on the side face), back away, line up behind it again and carry on slotting.
@@ -91,6 +94,8 @@ phases:
       - {when: {box_seated_m: 0.012, box_seated_yaw_rad: 0.05, box_still_s: 0.5}, next: done}
       - {when: {behaviour_jammed: true, box_caught: right, caught_within_m: 0.015}, next: caught_right_ease}
       - {when: {behaviour_jammed: true, box_caught: left, caught_within_m: 0.015}, next: caught_left_ease}
+      - {when: {jams_here_at_least: 3, box_off_seat_m: 0.5}, next: held_left_ease}
+      - {when: {jams_here_at_least: 2, box_off_seat_m: 0.5}, next: held_right_ease}
       - {when: {behaviour_jammed: true, box_off_seat_m: 0.5}, next: probe_right}
       - {when: {behaviour_jammed: true}, next: jam_release}
       - {when: {behaviour_done: true, box_beside_mouth: right}, next: beside_right_ease}

@@ -1,9 +1,15 @@
 # Ablation of box_slot_stuck (paper Fig. 7): the same pilot, box and hidden obstacle with moment
-# feedback off (K_fb 0: the pilot's button does nothing). The probe feels nothing, so the pilot never learns which corner is held; it
-# keeps to its visual retry loop (back off, line up, push again) and the box stays caught on
-# the rail: not slotted by the time limit, with the robot still upright.
+# feedback off (K_fb 0: the pilot's button does nothing). The probe feels nothing, so the pilot
+# never learns which corner is held. It still has its eyes: when the box jams again where it
+# jammed before, it tries its other strategies in its own order, blind — the side nudge from
+# the right at the second jam there, from the left at the third (pilots/box_slot.yaml). Here
+# the right nudge frees the box, a jam later than the felt probe does: freed 61.2 s after its
+# first stall against 37.2 s with feedback (freed_after_stall_s), seated at 253.9 s (258.5 s
+# with feedback: the strokes after the box is free vary by more than that). Over seeds 1–10
+# with the human variability on, 10/10 seated either way, freed 58–63 s after the stall
+# blind against 35–41 s felt, a median seat at 276 s against 248 s (docs/stuck_box_notes.md).
 name: box_slot_stuck_no_moment
-description: The stuck box without moment feedback; the box stays caught.
+description: The stuck box without moment feedback; freed blind, a jam later.
 task: box_slot
 duration_s: 420
 seed: 3
@@ -23,4 +29,4 @@ world:
     pose: [1.0, -0.16, 0.0]
 grading:
   upright_pitch_rad: 0.6
-expect: {verdict: fail, failing: [box_in_slot, box_seated, time_limit]}
+expect: {verdict: pass}

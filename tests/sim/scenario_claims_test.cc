@@ -206,16 +206,19 @@ TEST(SlotModesTest, PBeforeContactAndDWhilePushing) {
 }
 
 // Paper Fig. 7: a hidden obstacle catches the box's corner. Feeling the contact moment when it
-// probes with one hand (moment feedback on request, K_fb 0.5), the pilot learns which side is held, nudges the box off and slots it;
-// without moment feedback the same pilot feels nothing and the box stays caught (the robot
-// upright, so the difference is the feedback, not a fall).
-TEST(StuckBoxTest, FeelingTheMomentFreesTheBox) {
+// probes with one hand (moment feedback on request, K_fb 0.5), the pilot learns which side is
+// held, nudges the box off and slots it. Without moment feedback the same pilot feels nothing;
+// with its eyes alone it tries the sides blind when the box jams again in the same place, and
+// frees it a jam later (the robot upright throughout, so the difference is the feedback).
+TEST(StuckBoxTest, FeelingTheMomentFreesTheBoxSooner) {
   const RunResult on = RunScenario("box_slot_stuck");
   const RunResult off = RunScenario("box_slot_stuck_no_moment");  // the same, moment_gain 0
   EXPECT_FALSE(on.error) << on.error_reason;
   EXPECT_FALSE(off.error) << off.error_reason;
   EXPECT_EQ(on.verdict.verdict, "pass") << on.verdict.reason;
+  EXPECT_EQ(off.verdict.verdict, "pass") << off.verdict.reason;
   EXPECT_GT(Metric(on, "peak_haptic_moment_nm"), 1.0);
+  EXPECT_EQ(Metric(off, "peak_haptic_moment_nm"), 0.0);
   // It asked for the moment only to probe (paper §V-C): the button pressed and released, on for
   // at most 30 % of the run (issue 18).
   EXPECT_GE(Metric(on, "feedback_toggles"), 2.0);
@@ -224,12 +227,12 @@ TEST(StuckBoxTest, FeelingTheMomentFreesTheBox) {
   // What the pilot felt is the box's true moment on the hands (the criterion: r ≥ 0.8, hand-force
   // error ≤ 20 % RMS), not an artefact of the probe's straight arm.
   EXPECT_TRUE(Crit(on, "feedback_fidelity").pass) << Crit(on, "feedback_fidelity").reason;
-  EXPECT_FALSE(Crit(off, "box_in_slot").pass);
-  EXPECT_TRUE(Crit(off, "robot_upright").pass);
-  EXPECT_EQ(Metric(off, "peak_haptic_moment_nm"), 0.0);
-  // Caught, the box barely moves: well under the 2 m it travels into the slot.
-  EXPECT_LT(Metric(off, "box_path_m"), 0.5);
-  EXPECT_GT(Metric(on, "box_path_m"), 1.5);
+  // Both stall at the first jam; felt, the box is freed at least 15 s sooner after it (24 s
+  // measured: the blind pilot needs the second jam to choose).
+  EXPECT_GE(Metric(on, "stalled_at_s"), 0.0);
+  EXPECT_GE(Metric(off, "stalled_at_s"), 0.0);
+  EXPECT_GT(Metric(on, "freed_after_stall_s"), 0.0);
+  EXPECT_GE(Metric(off, "freed_after_stall_s"), Metric(on, "freed_after_stall_s") + 15.0);
 }
 
 }  // namespace

@@ -58,6 +58,7 @@ void Settings::Declare(Schema* k) {
   k->Number("grading.heading_jump_deg", &heading_jump_deg, 0.0, 360.0);
   k->Number("grading.felt_moment_nm", &felt_moment_nm, 0.0, 100.0);
   k->Number("grading.freed_m", &freed_m, 0.0, 10.0);
+  k->Number("grading.stall_s", &stall_s, 0.0, 3600.0);
   k->Bool("grading.fidelity", &fidelity);
   fidelity_limits.Declare(k);
 }
@@ -164,8 +165,21 @@ void BoxSlot::Observe(const grading::StepView& v) {
   box_last_[1] = bq[1];
   has_last_ = true;
   // Stuck: the hands push but the box does not move (an obstacle, or the box jammed).
-  if (contact_.hand_contact() && contact_.hand_force_n() >= kPushingForceN && speed < s_.rest_speed_m_s) {
-    stuck_time_s_ += dt;
+  const bool stuck = contact_.hand_contact() && contact_.hand_force_n() >= kPushingForceN && speed < s_.rest_speed_m_s;
+  if (stuck) stuck_time_s_ += dt;
+  // Its first stall (stuck for stall_s on end), and the box moving freed_m from there.
+  if (!stuck) {
+    stuck_since_s_ = -1.0;
+  } else if (stuck_since_s_ < 0.0) {
+    stuck_since_s_ = t_s_;
+  }
+  if (stalled_at_s_ < 0.0 && stuck && t_s_ - stuck_since_s_ >= s_.stall_s) {
+    stalled_at_s_ = stuck_since_s_;
+    stall_box_[0] = bq[0];
+    stall_box_[1] = bq[1];
+  } else if (stalled_at_s_ >= 0.0 && unstalled_at_s_ < 0.0 &&
+             std::hypot(bq[0] - stall_box_[0], bq[1] - stall_box_[1]) >= s_.freed_m) {
+    unstalled_at_s_ = t_s_;
   }
 }
 
@@ -321,6 +335,8 @@ void BoxSlot::Finish(const control::RobotController& ctrl, grading::GradeReport*
   r->metrics.emplace_back("stuck_time_s", stuck_time_s_);
   r->metrics.emplace_back("felt_moment_at_s", felt_at_s_);
   r->metrics.emplace_back("freed_after_felt_s", freed_at_s_ >= 0.0 ? freed_at_s_ - felt_at_s_ : -1.0);
+  r->metrics.emplace_back("stalled_at_s", stalled_at_s_);
+  r->metrics.emplace_back("freed_after_stall_s", unstalled_at_s_ >= 0.0 ? unstalled_at_s_ - stalled_at_s_ : -1.0);
   r->metrics.emplace_back("yaw_d_turn_max_deg", turn_max_deg);
   r->metrics.emplace_back("yaw_stop_jump_max_deg", jump_max_deg);
   r->metrics.emplace_back("contact_time_s", contact_.contact_time_s());

@@ -35,6 +35,9 @@ struct Settings {
   // must then move to count as freed (freed_after_felt_s).
   double felt_moment_nm = 1.0;
   double freed_m = 0.05;
+  // A stall: the hands push (≥ 5 N) and the box stays still for stall_s (freed_after_stall_s
+  // times the box from its first stall, felt or not).
+  double stall_s = 2.0;
   bool fidelity = false;  // also grade feedback_fidelity (as box_push does)
   box::FidelityLimits fidelity_limits;
   void Declare(Schema* k);
@@ -82,6 +85,10 @@ class BoxSlot final : public TaskOf<Settings> {
   // it had moved freed_m from there (< 0: not yet).
   double felt_at_s_ = -1.0, freed_at_s_ = -1.0;
   double felt_box_[2] = {0.0, 0.0};
+  // The same from the box's first stall: the present stretch of stuck steps, the first stall
+  // (< 0: none) and where, and when the box had moved freed_m from there.
+  double stuck_since_s_ = -1.0, stalled_at_s_ = -1.0, unstalled_at_s_ = -1.0;
+  double stall_box_[2] = {0.0, 0.0};
   bool touched_ = false;  // the hands have touched the box
   double before_contact_s_ = 0.0, before_contact_p_s_ = 0.0, in_contact_s_ = 0.0, in_contact_d_s_ = 0.0;
   box::ContactFidelity contact_;

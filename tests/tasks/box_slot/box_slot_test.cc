@@ -370,6 +370,28 @@ TEST_F(SlotGraderTest, FreedAfterFeltTimesTheBoxFromTheFirstFeltMoment) {
   EXPECT_EQ(Metric(n, "freed_after_felt_s"), -1.0);
 }
 
+// The same clock from the box's first stall, felt or not: pushed (≥ 5 N) and still for
+// grading.stall_s on end, then moved grading.freed_m from there. A shorter stall starts nothing.
+TEST_F(SlotGraderTest, FreedAfterStallTimesTheBoxFromItsFirstStall) {
+  settings_.stall_s = 1.0;
+  PressHandIntoBox();
+  const auto g = MakeTask();
+  mjtNum* v = plant_->mutable_data()->qvel + world_.box_qvel;
+  Observe(g.get(), 0.8);  // pushed and still for 0.8 s: not a stall
+  v[0] = 0.05;
+  plant_->Forward();
+  Observe(g.get(), 0.1);  // it moved
+  v[0] = 0.0;
+  plant_->Forward();
+  Observe(g.get(), 1.5);  // still again from 0.901 s: stalled at 0.901 s
+  plant_->mutable_data()->qpos[world_.box_qpos] += 0.06;
+  plant_->Forward();
+  Observe(g.get(), 0.1);  // moved 6 cm: freed at 2.401 s
+  const GradeReport r = Finish(g.get());
+  EXPECT_NEAR(Metric(r, "stalled_at_s"), 0.901, 1e-9);
+  EXPECT_NEAR(Metric(r, "freed_after_stall_s"), 1.5, 1e-9);
+}
+
 // The push metrics (push_metrics.h) count a step as pushed only in π_s(D) with a hand on the
 // box, and a stroke per π_s(D) interval with a push in it. The hand pressed into the box's −x
 // face as above: its force on the box points along +x, mostly horizontal.
