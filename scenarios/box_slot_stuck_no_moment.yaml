@@ -15,8 +15,8 @@ duration_s: 420
 seed: 3
 pilot: pilots/box_slot.yaml
 # A noiseless operator (docs/pilot_variability.md): with the default sway and motor noise
-# the feedback_fidelity criterion's force error is 24 % RMS at seed 3 (limit 20 %); issue 18
-# reworks this scenario.
+# the feedback_fidelity criterion's hand-force error is 21–30 % RMS over seeds 1–10 (limit
+# 20 %), though every seed seats the box; the ablation keeps the same operator.
 operator: {motor_noise_rad: 0.0, sway_rad: 0.0}
 feedback: {moment_gain: 0.0, moment_mode: contact_only, moment_switch: button}
 world:
