@@ -46,8 +46,9 @@ constexpr char kSummary[] = R"({
     {"name": "box_in_slot", "pass": false, "value": 0.12, "limit": 0.002, "unit": "m",
      "description": "worst distance of a box corner outside the bay", "reason": "a corner is 0.12 m out"},
     {"name": "robot_upright", "pass": true, "value": 0.1, "limit": 0.6, "unit": "rad"}],
-  "metrics": {"completion_time_s": 12.5},
+  "metrics": {"completion_time_s": 12.5, "feedback_on_time_s": 0.5, "feedback_on_share": 0.25},
   "switches": [{"t": 1.0, "mapping": "s", "from": "P", "to": "D", "torque_before_nm": 0.1, "torque_after_nm": 0.2}],
+  "feedback_button": [{"t": 1.25, "on": true}, {"t": 1.75, "on": false}],
   "sim_time_s": 2.0, "wall_time_s": 0.5, "seed": 1, "overrides": ["seed=1"]
 })";
 
@@ -102,6 +103,9 @@ TEST_F(ReportCli, RunPageShowsEveryCriterionWithItsDescriptionOrADash) {
   EXPECT_THAT(page.substr(row, page.find("</tr>", row) - row), HasSubstr("<td>—</td>"));
   EXPECT_THAT(page, HasSubstr("a corner is 0.12 m out"));
   EXPECT_THAT(page, HasSubstr("P → D"));
+  // The moment-feedback button's two changes and its time on.
+  EXPECT_THAT(page, HasSubstr("2 changes. On for 0.5 s (25 % of the run)."));
+  EXPECT_THAT(page, HasSubstr("<td class=\"num\" data-sort=\"1.25\">1.25</td><td>on</td>"));
   // The figures the log's columns allow, inline; no model.xml, so no slot in the odometry.
   for (const char* fig : {"fig-odometry", "fig-sagittal", "fig-yaw", "fig-haptic"}) {
     EXPECT_THAT(page, HasSubstr(std::string("id=\"") + fig + "\" class=\"plot\"><svg")) << fig;
