@@ -235,5 +235,18 @@ TEST(StuckBoxTest, FeelingTheMomentFreesTheBoxSooner) {
   EXPECT_GE(Metric(off, "freed_after_stall_s"), Metric(on, "freed_after_stall_s") + 15.0);
 }
 
+// The same obstacle, pilot and feedback with the lighter boxes of Fig. 5 (7.5 and 5 kg): felt,
+// freed and seated, the feedback on only for the probe.
+TEST(StuckBoxTest, TheLighterBoxesAreFreedAndSeatedToo) {
+  for (const char* name : {"box_slot_stuck_7.5kg", "box_slot_stuck_5kg"}) {
+    const RunResult r = RunScenario(name);
+    ASSERT_FALSE(r.error) << name << ": " << r.error_reason;
+    EXPECT_EQ(r.verdict.verdict, "pass") << name << ": " << r.verdict.reason;
+    EXPECT_GE(Metric(r, "felt_moment_at_s"), 0.0) << name;
+    EXPECT_GT(Metric(r, "freed_after_felt_s"), 0.0) << name;
+    EXPECT_LE(Metric(r, "feedback_on_share"), 0.3) << name;
+  }
+}
+
 }  // namespace
 }  // namespace dlmsim::sim
