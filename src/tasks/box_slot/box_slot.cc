@@ -150,16 +150,9 @@ void BoxSlot::Observe(const grading::StepView& v) {
   speed_[static_cast<std::size_t>(speed_n_ % static_cast<long>(speed_.size()))] = speed;
   if (speed >= s_.rest_speed_m_s) box_moved_s_ = t_s_;
   ++speed_n_;
-  // Felt held, then freed: the operator's first felt moment past the threshold, and the box
-  // moving freed_m from where it was then.
-  if (felt_at_s_ < 0.0 && std::abs(v.haptic_moment_nm) > s_.felt_moment_nm) {
-    felt_at_s_ = t_s_;
-    felt_box_[0] = bq[0];
-    felt_box_[1] = bq[1];
-  } else if (felt_at_s_ >= 0.0 && freed_at_s_ < 0.0 &&
-             std::hypot(bq[0] - felt_box_[0], bq[1] - felt_box_[1]) >= s_.freed_m) {
-    freed_at_s_ = t_s_;
-  }
+  // Felt held (the operator's first felt moment past the threshold), then freed.
+  felt_.Observe(t_s_, bq, s_.freed_m);
+  if (std::abs(v.haptic_moment_nm) > s_.felt_moment_nm) felt_.Start(t_s_, bq);
   if (has_last_) box_path_m_ += std::hypot(bq[0] - box_last_[0], bq[1] - box_last_[1]);
   box_last_[0] = bq[0];
   box_last_[1] = bq[1];
@@ -167,19 +160,19 @@ void BoxSlot::Observe(const grading::StepView& v) {
   // Stuck: the hands push but the box does not move (an obstacle, or the box jammed).
   const bool stuck = contact_.hand_contact() && contact_.hand_force_n() >= kPushingForceN && speed < s_.rest_speed_m_s;
   if (stuck) stuck_time_s_ += dt;
-  // Its first stall (stuck for stall_s on end), and the box moving freed_m from there.
+  // Its first stall (stuck for stall_s on end, timed from the stretch's start), then freed.
   if (!stuck) {
     stuck_since_s_ = -1.0;
   } else if (stuck_since_s_ < 0.0) {
     stuck_since_s_ = t_s_;
   }
-  if (stalled_at_s_ < 0.0 && stuck && t_s_ - stuck_since_s_ >= s_.stall_s) {
-    stalled_at_s_ = stuck_since_s_;
-    stall_box_[0] = bq[0];
-    stall_box_[1] = bq[1];
-  } else if (stalled_at_s_ >= 0.0 && unstalled_at_s_ < 0.0 &&
-             std::hypot(bq[0] - stall_box_[0], bq[1] - stall_box_[1]) >= s_.freed_m) {
-    unstalled_at_s_ = t_s_;
+  stall_.Observe(t_s_, bq, s_.freed_m);
+  if (stuck && t_s_ - stuck_since_s_ >= s_.stall_s) stall_.Start(stuck_since_s_, bq);
+}
+
+void FreedClock::Observe(double t_s, const double* box_xy, double freed_m) {
+  if (from_s >= 0.0 && freed_s < 0.0 && std::hypot(box_xy[0] - box_m[0], box_xy[1] - box_m[1]) >= freed_m) {
+    freed_s = t_s;
   }
 }
 
@@ -333,10 +326,10 @@ void BoxSlot::Finish(const control::RobotController& ctrl, grading::GradeReport*
   r->metrics.emplace_back("box_final_yaw_err_deg", yaw_err_deg);
   r->metrics.emplace_back("max_abs_pitch_rad", upright_.max_pitch_rad());
   r->metrics.emplace_back("stuck_time_s", stuck_time_s_);
-  r->metrics.emplace_back("felt_moment_at_s", felt_at_s_);
-  r->metrics.emplace_back("freed_after_felt_s", freed_at_s_ >= 0.0 ? freed_at_s_ - felt_at_s_ : -1.0);
-  r->metrics.emplace_back("stalled_at_s", stalled_at_s_);
-  r->metrics.emplace_back("freed_after_stall_s", unstalled_at_s_ >= 0.0 ? unstalled_at_s_ - stalled_at_s_ : -1.0);
+  r->metrics.emplace_back("felt_moment_at_s", felt_.from_s);
+  r->metrics.emplace_back("freed_after_felt_s", felt_.after_s());
+  r->metrics.emplace_back("stalled_at_s", stall_.from_s);
+  r->metrics.emplace_back("freed_after_stall_s", stall_.after_s());
   r->metrics.emplace_back("yaw_d_turn_max_deg", turn_max_deg);
   r->metrics.emplace_back("yaw_stop_jump_max_deg", jump_max_deg);
   r->metrics.emplace_back("contact_time_s", contact_.contact_time_s());

@@ -45,6 +45,21 @@ struct Settings {
 
 std::unique_ptr<TaskSettings> MakeSettings();
 
+// A box held, then freed: started once (the first time the box is taken for held, with
+// where it was then), it stops the first time the box is freed_m from there.
+struct FreedClock {
+  double from_s = -1.0, freed_s = -1.0;  // < 0: not yet
+  double box_m[2] = {0.0, 0.0};
+  void Start(double t_s, const double* box_xy) {
+    if (from_s >= 0.0) return;
+    from_s = t_s;
+    box_m[0] = box_xy[0];
+    box_m[1] = box_xy[1];
+  }
+  void Observe(double t_s, const double* box_xy, double freed_m);
+  double after_s() const { return freed_s >= 0.0 ? freed_s - from_s : -1.0; }  // −1: not freed
+};
+
 class BoxSlot final : public TaskOf<Settings> {
  public:
   BoxSlot(const Settings& s, const TaskContext& c);
@@ -81,14 +96,10 @@ class BoxSlot final : public TaskOf<Settings> {
   double box_last_[2] = {0.0, 0.0}, robot_last_[2] = {0.0, 0.0};
   double box_path_m_ = 0.0, robot_path_m_ = 0.0;
   double stuck_time_s_ = 0.0;
-  // The first felt moment above felt_moment_nm (< 0: none), where the box was then, and when
-  // it had moved freed_m from there (< 0: not yet).
-  double felt_at_s_ = -1.0, freed_at_s_ = -1.0;
-  double felt_box_[2] = {0.0, 0.0};
-  // The same from the box's first stall: the present stretch of stuck steps, the first stall
-  // (< 0: none) and where, and when the box had moved freed_m from there.
-  double stuck_since_s_ = -1.0, stalled_at_s_ = -1.0, unstalled_at_s_ = -1.0;
-  double stall_box_[2] = {0.0, 0.0};
+  // From the first felt moment above felt_moment_nm, and from the box's first stall (the
+  // present stretch of stuck steps lasting stall_s), to the box freed.
+  FreedClock felt_, stall_;
+  double stuck_since_s_ = -1.0;
   bool touched_ = false;  // the hands have touched the box
   double before_contact_s_ = 0.0, before_contact_p_s_ = 0.0, in_contact_s_ = 0.0, in_contact_d_s_ = 0.0;
   box::ContactFidelity contact_;
