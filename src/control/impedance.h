@@ -15,13 +15,16 @@
 
 namespace dlmsim::control {
 
+// π_A(D)'s Cartesian stiffness on each axis unless a scenario sets it (controller.arm_stiffness_n_m).
+inline constexpr double kDefaultArmStiffnessNM = 180.0;
+
 struct ImpedanceParams {
-  Eigen::Vector3d kx_n_m = Eigen::Vector3d::Constant(180.0);    // K_x diagonal, N/m
-  Eigen::Vector3d kdx_n_s_m = Eigen::Vector3d::Constant(20.0);  // K_dx diagonal, N·s/m
-  double epsilon = 0.15;                                        // ε of Eq. 16
-  ArmVector kp{60.0, 60.0, 60.0, 30.0};                         // null-space K_p (PD_arm's), N·m/rad
-  ArmVector kd{2.0, 2.0, 2.0, 1.0};                             // null-space K_d, N·m·s/rad
-  PinvParams pinv;                                              // J⁺ of the projector P
+  Eigen::Vector3d kx_n_m = Eigen::Vector3d::Constant(kDefaultArmStiffnessNM);  // K_x diagonal, N/m
+  Eigen::Vector3d kdx_n_s_m = Eigen::Vector3d::Constant(20.0);                 // K_dx diagonal, N·s/m
+  double epsilon = 0.15;                                                       // ε of Eq. 16
+  ArmVector kp{60.0, 60.0, 60.0, 30.0};                                        // null-space K_p (PD_arm's), N·m/rad
+  ArmVector kd{2.0, 2.0, 2.0, 1.0};                                            // null-space K_d, N·m·s/rad
+  PinvParams pinv;                                                             // J⁺ of the projector P
 };
 
 struct ImpedanceOutput {

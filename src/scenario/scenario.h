@@ -62,8 +62,8 @@ struct Scenario {
   double yaw_omega_n = 25.0;
   // controller.arm_stiffness_n_m: π_A(D)'s Cartesian stiffness K_x (Eq. 14), the diagonal in
   // the torso frame (x forward, y left, z up), N/m.
-  std::array<double, 3> arm_stiffness_n_m{control::ImpedanceParams{}.kx_n_m.x(), control::ImpedanceParams{}.kx_n_m.y(),
-                                          control::ImpedanceParams{}.kx_n_m.z()};
+  std::array<double, 3> arm_stiffness_n_m{control::kDefaultArmStiffnessNM, control::kDefaultArmStiffnessNM,
+                                          control::kDefaultArmStiffnessNM};
   // safety.runaway_qvel: |qvel| bound (rad/s or m/s). Far above anything physical here (an
   // unloaded wheel of a fallen robot spins up to a few hundred rad/s under full torque).
   double runaway_qvel = 2000.0;
