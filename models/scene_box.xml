@@ -38,12 +38,15 @@
       <freejoint name="box_root"/>
       <geom name="box_geom" class="world" type="box" size="0.2 0.15 0.15" mass="10.5" material="box" friction="0.35 0.005 0.0001"/>
     </body>
+    <!-- The bay's walls and backrest, like the floor and the obstacle, have a low friction so
+         that the box's own (cardboard on wood, docs/contact_physics.md) governs under MuJoCo's
+         max rule; unset, they were MuJoCo's 1.0. -->
     <!-- Slot frame: origin at the centre of the seated box footprint, opening toward -x.
          Bay 0.38 m wide (0.30 m box + 4 cm clearance per side), backrest inner face at x = +0.20. -->
     <body name="slot" pos="2.5 0.7 0">
-      <geom name="slot_backrest" class="world" type="box" size="0.02 0.25 0.15" pos="0.22 0 0.15" material="slot"/>
-      <geom name="slot_wall_left" class="world" type="box" size="0.22 0.02 0.1" pos="0 0.21 0.1" material="slot"/>
-      <geom name="slot_wall_right" class="world" type="box" size="0.22 0.02 0.1" pos="0 -0.21 0.1" material="slot"/>
+      <geom name="slot_backrest" class="world" type="box" size="0.02 0.25 0.15" pos="0.22 0 0.15" friction="0.1 0.005 0.0001" material="slot"/>
+      <geom name="slot_wall_left" class="world" type="box" size="0.22 0.02 0.1" pos="0 0.21 0.1" friction="0.1 0.005 0.0001" material="slot"/>
+      <geom name="slot_wall_right" class="world" type="box" size="0.22 0.02 0.1" pos="0 -0.21 0.1" friction="0.1 0.005 0.0001" material="slot"/>
       <site name="slot_marker" type="box" size="0.2 0.15 0.001" pos="0 0 0.001" rgba="0.3 0.8 0.4 0.25"/>
     </body>
     <!-- A fixed wall, 1 m tall, its face at the body origin facing -x (for the DCM push). -->
@@ -51,7 +54,7 @@
       <geom name="wall_geom" class="world" type="box" size="0.05 1.0 0.5" pos="0.05 0 0.5" rgba="0.55 0.55 0.6 1"/>
     </body>
     <body name="obstacle" pos="0 -20 0">
-      <geom name="obstacle_geom" class="world" type="capsule" fromto="0 -0.03 0.19 0 0.03 0.19" size="0.05" rgba="0.4 0.4 0.4 1"/>
+      <geom name="obstacle_geom" class="world" type="capsule" fromto="0 -0.03 0.19 0 0.03 0.19" size="0.05" friction="0.1 0.005 0.0001" rgba="0.4 0.4 0.4 1"/>
     </body>
   </worldbody>
 </mujoco>

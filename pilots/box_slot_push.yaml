@@ -2,8 +2,8 @@
 # (scenarios/box_slot_d{1,2,3}_*.yaml). Over the seed sweep (scenarios/batches/slot_seeds.yaml:
 # the nine box_slot scenarios × seeds 1–10, the human variability on) at the model's hand
 # friction 0.3: 90 of 90 seated, and 90 of 90 over seeds 11–20 — 180 of 180, no falls
-# (docs/slotting_notes.md, session 11): d1 10.5 kg 50–64 s, 7.5 kg 48–92 s, 5 kg 37–69 s;
-# d2 10.5 kg 86–301 s; d3 10.5 kg 36–52 s (at most 2 strokes). The stroke pilot (pilots/box_slot.yaml) is kept for the stuck
+# (docs/slotting_notes.md, sessions 11 and 15): d1 10.5 kg 50–64 s, 7.5 kg 48–92 s, 5 kg 37–69 s;
+# d2 10.5 kg 86–283 s; d3 10.5 kg 36–52 s (at most 2 strokes). The stroke pilot (pilots/box_slot.yaml) is kept for the stuck
 # box and as the reference the fidelity figures are measured against.
 # Measure it with
 #   build/dlmsim batch scenarios/batches/slot_seeds.yaml --set pilot=pilots/box_slot_push.yaml \

@@ -1,5 +1,5 @@
 # The stuck box (paper Fig. 7) with a 7.5 kg box: box_slot_stuck.yaml's hidden rail, pilot and
-# moment feedback on request (K_fb 0.5), the box lighter. Seated at 197.5 s at seed 3, the box
+# moment feedback on request (K_fb 0.5), the box lighter. Seated at 194.8 s at seed 3, the box
 # freed 29.0 s after the felt moment; over seeds 1–10 with the variability on, 10/10 seated, no
 # falls (docs/stuck_box_notes.md).
 name: box_slot_stuck_7.5kg

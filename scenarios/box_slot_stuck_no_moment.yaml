@@ -3,11 +3,11 @@
 # never learns which corner is held. It still has its eyes: when the box jams again where it
 # jammed before, it tries its other strategies in its own order, blind — the side nudge from
 # the right at the second jam there, from the left at the third (pilots/box_slot.yaml). Here
-# the right nudge frees the box, a jam later than the felt probe does: freed 61.2 s after its
-# first stall against 37.2 s with feedback (freed_after_stall_s), seated at 253.9 s (258.5 s
-# with feedback: the strokes after the box is free vary by more than that). Over seeds 1–10
+# the right nudge frees the box, a jam later than the felt probe does: freed 61.3 s after its
+# first stall against 37.2 s with feedback (freed_after_stall_s), seated at 267.8 s (241.5 s
+# with feedback). Over seeds 1–10
 # with the human variability on, 10/10 seated either way, freed 58–63 s after the stall
-# blind against 35–41 s felt, a median seat at 276 s against 248 s (docs/stuck_box_notes.md).
+# blind against 35–41 s felt, a median seat at 277 s against 249 s (docs/stuck_box_notes.md).
 name: box_slot_stuck_no_moment
 description: The stuck box without moment feedback; freed blind, a jam later.
 task: box_slot
