@@ -1,3 +1,7 @@
+# The stroke pilot: no scenario's since 2026-12-18 (the long-push pilot, pilots/box_slot_push.yaml,
+# slots every box_slot scenario, the stuck box included); kept as the reference the fidelity
+# figures are measured against, and runnable on any of them with --set pilot=pilots/box_slot.yaml.
+#
 # Box slotting (paper §V-A, Fig. 5): the pilot pushes in strokes. Each stroke: line up behind
 # the box in P/P/P (square to its face, the hands placed off-centre when the box must turn —
 # right of centre turns it left: the r-adjustment), push in π_s(D) with the heading held until

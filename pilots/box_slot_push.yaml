@@ -2,9 +2,12 @@
 # (scenarios/box_slot_d{1,2,3}_*.yaml). Over the seed sweep (scenarios/batches/slot_seeds.yaml:
 # the nine box_slot scenarios × seeds 1–10, the human variability on) at the model's hand
 # friction 0.3: 90 of 90 seated, and 90 of 90 over seeds 11–20 — 180 of 180, no falls
-# (docs/slotting_notes.md, sessions 11 and 15): d1 10.5 kg 50–64 s, 7.5 kg 48–92 s, 5 kg 37–69 s;
-# d2 10.5 kg 86–283 s; d3 10.5 kg 36–52 s (at most 2 strokes). The stroke pilot (pilots/box_slot.yaml) is kept for the stuck
-# box and as the reference the fidelity figures are measured against.
+# (docs/slotting_notes.md, sessions 11 and 15): d1 10.5 kg 37–56 s, 7.5 kg 37–80 s, 5 kg 41–66 s;
+# d2 10.5 kg 53–100 s; d3 10.5 kg 36–51 s (at most 2 strokes). Against set-ups no scenario has
+# (scenarios/batches/slot_generalise.yaml), 152 of 153. Also the stuck box's pilot
+# (scenarios/box_slot_stuck*.yaml, since 2026-12-18: seated at 111.6 s against the stroke
+# pilot's 241.5 s). The stroke pilot (pilots/box_slot.yaml) is no scenario's now; it is kept as
+# the reference the fidelity figures are measured against (--set pilot=pilots/box_slot.yaml).
 # Measure it with
 #   build/dlmsim batch scenarios/batches/slot_seeds.yaml --set pilot=pilots/box_slot_push.yaml \
 #     --jobs 2 --out DIR && tools/slot_metrics DIR
@@ -35,7 +38,12 @@
 #    carry ≈ 15 N up (docs/contact_physics.md), a fifth less push and lean; in the closed loop
 #    the raised hands slide up to the box's top edge within half a second and push there, and
 #    the measured lift averages near zero (lift_force_mean_n; docs/slotting_notes.md, session 14);
-#  - steering: the robot's heading leads the box toward the path's heading (angle_gain: the
+#  - steering: the path is the slot's axis, aimed at a point on it at least min_ahead_m ahead
+#    of the box and no nearer the seat than pre_slot_m. With min_ahead_m 0.3, a box 10 cm off
+#    the axis near the bay was aimed so sharply back onto it that it turned the wrong way
+#    first, and reached the mouth turned too little and was caught on a wall's end. 0.5 halves
+#    the median at d2 10.5 kg (docs/slotting_notes.md, session 15). The robot's heading leads
+#    the box toward the path's heading (angle_gain: the
 #    paper's "forward movement at a slight angle", π_y(P)), and the hands move along the face
 #    and one pushes out — the r-adjustment of Fig. 5D/E (shift_gain_m_per_rad: right of the
 #    face's centre turns the box left; reach_gain: the hand on the side to go to reaches
@@ -87,7 +95,13 @@
 # nudges' wheels stand near the bay's walls; a wheel against a wall climbs it and throws the
 # robot over (docs/slotting_notes.md, session 8), so the fewer nudges the better. A box jammed
 # far from the bay (the stuck box, Fig. 7) is probed with one hand and, felt held on one side,
-# nudged off the obstacle. The eases after a caught or beside push hand over to π_s(P) below
+# nudged off the obstacle. For the probe the pilot asks for moment feedback (the HMI's
+# button, modes.fb: on in probe_right; paper §V-C) and lets go of it in the phases after it
+# (fb: off). It leans in at 0.1 rad: the long push stalls at 0.26 rad of pitch, and at 0.06 the
+# robot stood up, the hands left the face and the probe felt 0.67 N·m, under the 1 N·m that
+# says "held". Without feedback (feedback.moment_gain 0) the probe feels nothing; when the box
+# jams again where it jammed before (jams_here_at_least, remembered), the pilot tries the side
+# nudges blind, in its own order: the right at the second jam there, the left at the third. The eases after a caught or beside push hand over to π_s(P) below
 # 0.8 m/s: an upright robot rolled back from the box at a steady 0.6–0.7 m/s in π_s(D), which
 # does not brake it, 2.4–2.7 m to the 4 s timeout.
 name: box_slot
@@ -98,7 +112,7 @@ phases:
     modes: {s: P, y: P, a: P}
     params: {hand_spread_m: -0.09, hand_down_m: 0.55, max_offset_m: 0.05, offset_gain_m_per_rad: 0.5,
              turn_tol_rad: 0.03, lookahead_m: 1.5, steer_lead: 1.0, tol_m: 0.02, align_tol_rad: 0.02,
-             pre_slot_m: 0.5, min_ahead_m: 0.3, max_turn_rate_rad_s: 1.0, mind_reach: true}
+             pre_slot_m: 0.5, min_ahead_m: 0.5, max_turn_rate_rad_s: 1.0, mind_reach: true}
     branches:
       - {when: {face_off_centre_deg: 80}, next: face_turn}
       - {when: {box_gap_below_m: 0.03, box_seated_m: 0.15, box_seated_lateral_m: 0.04, box_seated_yaw_rad: 0.1}, next: final_push}
@@ -112,7 +126,7 @@ phases:
              final_speed_m_s: 0.06, slow_within_m: 0.8, turn_slow_rad: 0.3,
              k_lean: 0.06, ki_lean: 0.05, setpoint_weight: 1.0, own_speed: true, adapt_per_s: 4.0, overspeed_ratio: 2.5, overspeed_ease_rad_s: 0.3,
              lift_m: 0.12,
-             lookahead_m: 1.5, pre_slot_m: 0.5, min_ahead_m: 0.3,
+             lookahead_m: 1.5, pre_slot_m: 0.5, min_ahead_m: 0.5,
              angle_gain: 1.0, max_angle_rad: 0.25, angle_damping_s: 0.5, max_curvature_per_m: 0.6,
              shift_gain_m_per_rad: 0.3, shift_damping_m_s_per_rad: 0.2, max_offset_m: 0.06, centre_rate_per_s: 2.0,
              max_shift_m: 0.08, reach_gain: 0.5, max_reach_m: 0.04,
@@ -124,6 +138,8 @@ phases:
       - {when: {box_seated_m: 0.012, box_seated_lateral_m: 0.04, box_seated_yaw_rad: 0.05, box_still_s: 0.2}, next: seated_ease}
       - {when: {jams_here_at_least: 2, box_caught: right, caught_within_m: 0.015}, next: caught_right_ease}
       - {when: {jams_here_at_least: 2, box_caught: left, caught_within_m: 0.015}, next: caught_left_ease}
+      - {when: {jams_here_at_least: 3, box_off_seat_m: 0.8}, next: held_left_ease}
+      - {when: {jams_here_at_least: 2, box_off_seat_m: 0.8}, next: held_right_ease}
       - {when: {behaviour_jammed: true, box_off_seat_m: 0.8}, next: probe_right}
       - {when: {behaviour_jammed: true}, next: stop}
       - {when: {behaviour_done: true, box_beside_mouth: right}, next: beside_right_ease}
@@ -138,7 +154,7 @@ phases:
     next: back_off
   - name: release
     behaviour: back_off
-    modes: {s: D}
+    modes: {s: D, fb: off}
     params: {ease_s: 0.3, retract_s: 0.5, retract: 0.9, speed_m_s: 0.0, hand_spread_m: -0.09, hand_down_m: 0.55}
     until: {elapsed_s: 0.8, pitch_below_rad: 0.035, speed_below: 0.6, force_below_n: 15, box_gap_above_m: 0.03, timeout_s: 4}
   - name: back_off
@@ -164,8 +180,8 @@ phases:
   # ---- recoveries ----
   - name: probe_right
     behaviour: probe_push
-    modes: {s: D}
-    params: {hand_spread_m: -0.09, hand_down_m: 0.55, hand: right, reach_m: 0.12, ramp_s: 1.0, lean_rad: 0.06}
+    modes: {s: D, fb: on}
+    params: {hand_spread_m: -0.09, hand_down_m: 0.55, hand: right, reach_m: 0.12, ramp_s: 1.0, lean_rad: 0.1}
     branches:
       - {when: {moment_above_nm: 1.0, box_still_s: 1.0}, next: held_right_ease}
       - {when: {box_moved_m: 0.02}, next: release}
@@ -173,7 +189,7 @@ phases:
   - name: probe_left
     behaviour: probe_push
     modes: {s: D}
-    params: {hand_spread_m: -0.09, hand_down_m: 0.55, hand: left, reach_m: 0.12, ramp_s: 1.0, lean_rad: 0.06}
+    params: {hand_spread_m: -0.09, hand_down_m: 0.55, hand: left, reach_m: 0.12, ramp_s: 1.0, lean_rad: 0.1}
     branches:
       - {when: {moment_above_nm: 1.0, box_still_s: 1.0}, next: held_left_ease}
       - {when: {box_moved_m: 0.02}, next: release}
@@ -181,7 +197,7 @@ phases:
     next: release
   - name: held_right_ease
     behaviour: back_off
-    modes: {s: D}
+    modes: {s: D, fb: off}
     params: {ease_s: 0.6, retract_s: 0.5, retract: 0.9, speed_m_s: 0.0, hand_spread_m: -0.09, hand_down_m: 0.55}
     until: {elapsed_s: 1.1, pitch_below_rad: 0.035, speed_below: 0.6, force_below_n: 15, box_gap_above_m: 0.03, timeout_s: 4}
   - name: held_right_back
@@ -216,12 +232,12 @@ phases:
     modes: {s: P, y: P, a: P}
     params: {hand_spread_m: -0.09, hand_down_m: 0.55, max_offset_m: 0.05, offset_gain_m_per_rad: 0.5,
              turn_tol_rad: 0.03, lookahead_m: 1.5, steer_lead: 0.3, yaw_gain_per_s: 1.0, tol_m: 0.02,
-             align_tol_rad: 0.02, pre_slot_m: 0.5, min_ahead_m: 0.3, done_gap_m: 0.03, mind_reach: true}
+             align_tol_rad: 0.02, pre_slot_m: 0.5, min_ahead_m: 0.5, done_gap_m: 0.03, mind_reach: true}
     until: {behaviour_done: true, timeout_s: 40}
     next: push
   - name: held_left_ease
     behaviour: back_off
-    modes: {s: D}
+    modes: {s: D, fb: off}
     params: {ease_s: 0.6, retract_s: 0.5, retract: 0.9, speed_m_s: 0.0, hand_spread_m: -0.09, hand_down_m: 0.55}
     until: {elapsed_s: 1.1, pitch_below_rad: 0.035, speed_below: 0.6, force_below_n: 15, box_gap_above_m: 0.03, timeout_s: 4}
   - name: held_left_back
@@ -256,7 +272,7 @@ phases:
     modes: {s: P, y: P, a: P}
     params: {hand_spread_m: -0.09, hand_down_m: 0.55, max_offset_m: 0.05, offset_gain_m_per_rad: 0.5,
              turn_tol_rad: 0.03, lookahead_m: 1.5, steer_lead: 0.3, yaw_gain_per_s: 1.0, tol_m: 0.02,
-             align_tol_rad: 0.02, pre_slot_m: 0.5, min_ahead_m: 0.3, done_gap_m: 0.03, mind_reach: true}
+             align_tol_rad: 0.02, pre_slot_m: 0.5, min_ahead_m: 0.5, done_gap_m: 0.03, mind_reach: true}
     until: {behaviour_done: true, timeout_s: 40}
     next: push
   - name: caught_right_ease
@@ -497,7 +513,7 @@ phases:
     params: {hand_spread_m: -0.09, hand_down_m: 0.55, edge_margin_m: 0.035,
              ramp_rad_s: 0.02, lean_ff_rad: 0.05, max_lean_rad: 0.2, min_lean_rad: 0.0, speed_m_s: 0.05,
              k_lean: 0.6, ki_lean: 0.3, own_speed: false, adapt_per_s: 4.0, overspeed_ratio: 1.5, overspeed_ease_rad_s: 0.5,
-             lift_m: 0.12, lookahead_m: 1.5, pre_slot_m: 0.5, min_ahead_m: 0.3,
+             lift_m: 0.12, lookahead_m: 1.5, pre_slot_m: 0.5, min_ahead_m: 0.5,
              stroke_m: 0.3, max_rel_rad: 0.3, max_drift_m: 0.1, tip_rad: 0.35,
              stall_pitch_rad: 0.25, stall_s: 0.5, halt_s: 0.15, halt_within_m: 0.8}
     branches:

@@ -4,7 +4,10 @@
 # right edge by 2 cm, so the first push jams the box's far right corner on it. Moment feedback
 # is on request, as the paper's operator asked for it (§V-C, Eq. 26: K_fb 0.5, contact-only,
 # moment_switch: button): the pilot presses the button for its one-hand probe, feels which side
-# is held, lets go, and nudges the box off the rail before slotting on (pilots/box_slot.yaml). Graded as destination 1 and on feedback_fidelity: the felt moment
+# is held, lets go, and nudges the box off the rail before slotting on, with the slotting
+# scenarios' long-push pilot (pilots/box_slot_push.yaml; the stroke pilot, pilots/box_slot.yaml,
+# did until 2026-12-18 and seated it at 241.5 s). Seated at 111.6 s, the moment felt at 14.0 s
+# and the box freed 30.5 s later. Graded as destination 1 and on feedback_fidelity: the felt moment
 # must follow the true one (the probe straightens the arm onto its elbow stop, which the
 # estimator weights out). The ablation without moment feedback: box_slot_stuck_no_moment.yaml.
 name: box_slot_stuck
@@ -12,10 +15,11 @@ description: Slot the 10.5 kg box past a hidden obstacle that catches its far ri
 task: box_slot
 duration_s: 420
 seed: 3
-pilot: pilots/box_slot.yaml
-# A noiseless operator (docs/pilot_variability.md): with the default sway and motor noise
-# the feedback_fidelity criterion's hand-force error is 21–30 % RMS over seeds 1–10 (limit
-# 20 %), though every seed seats the box; the ablation keeps the same operator.
+pilot: pilots/box_slot_push.yaml
+# A noiseless operator (docs/pilot_variability.md), as the lighter boxes' scenarios: with the
+# default sway and motor noise, feedback_fidelity holds in all of seeds 1–10 here and at 5 kg,
+# but its hand-force error is 20–21 % RMS (limit 20 %) in 6 of 10 at 7.5 kg; every seed seats
+# the box, no falls (docs/stuck_box_notes.md). The ablation keeps the same operator.
 operator: {motor_noise_rad: 0.0, sway_rad: 0.0}
 feedback: {moment_gain: 0.5, moment_mode: contact_only, moment_switch: button}
 world:

@@ -1,16 +1,15 @@
 # The stuck box (paper Fig. 7) with a 5 kg box: box_slot_stuck.yaml's hidden rail, pilot and
-# moment feedback on request (K_fb 0.5), the box lighter. Seated at 231.9 s at seed 3, the box
-# freed 28.2 s after the felt moment; over seeds 1–10 with the variability on, 10/10 seated, no
-# falls (docs/stuck_box_notes.md).
+# moment feedback on request (K_fb 0.5), the box lighter. Seated at 101.8 s at seed 3, the box
+# freed 26.9 s after the felt moment; over seeds 1–10 with the variability on, 10/10 seated in
+# 102–127 s, no falls (docs/stuck_box_notes.md).
 name: box_slot_stuck_5kg
 description: Slot the 5 kg box past a hidden obstacle that catches its far right corner.
 task: box_slot
 duration_s: 420
 seed: 3
-pilot: pilots/box_slot.yaml
-# A noiseless operator (docs/pilot_variability.md): with the default sway and motor noise
-# the feedback_fidelity criterion's hand-force error is 21–30 % RMS over seeds 1–10 (limit
-# 20 %), though every seed seats the box (as box_slot_stuck.yaml).
+pilot: pilots/box_slot_push.yaml
+# A noiseless operator (docs/pilot_variability.md), as box_slot_stuck.yaml: with the default
+# sway and motor noise, feedback_fidelity holds in all of seeds 1–10 here, and fails at 7.5 kg.
 operator: {motor_noise_rad: 0.0, sway_rad: 0.0}
 feedback: {moment_gain: 0.5, moment_mode: contact_only, moment_switch: button}
 world:

@@ -3,7 +3,8 @@
 # the catalogue's scenarios has, at 5, 7.5 and 10.5 kg, with the human variability on and
 # pilot seeds 1–3: 17 set-ups × 3 masses × 3 seeds = 153 runs, about 3 min on 2 cores.
 #   dlmsim batch scenarios/batches/slot_generalise.yaml --jobs 2
-# Measured 2026-12-18: 153 of 153 seated, no falls (README, Figures). The set-ups:
+# Measured 2026-12-18: 152 of 153 seated; the one failure seats its box and falls as the robot
+# bounces back off it (153 of 153 before the path's aim point change; README, Figures). The set-ups:
 #  - destination 1 (2.7 m ahead, to the left): the slot 0.3 m right and turned 15°; 0.3 m and
 #    0.6 m left, turned 35° and 45°; 0.4 m further and 0.4 m nearer; straight ahead and square;
 #    the robot starting turned 10° either way and 20° left;

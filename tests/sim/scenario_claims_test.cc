@@ -227,7 +227,7 @@ TEST(StuckBoxTest, FeelingTheMomentFreesTheBoxSooner) {
   // What the pilot felt is the box's true moment on the hands (the criterion: r ≥ 0.8, hand-force
   // error ≤ 20 % RMS), not an artefact of the probe's straight arm.
   EXPECT_TRUE(Crit(on, "feedback_fidelity").pass) << Crit(on, "feedback_fidelity").reason;
-  // Both stall at the first jam; felt, the box is freed at least 15 s sooner after it (24 s
+  // Both stall at the first jam; felt, the box is freed at least 15 s sooner after it (20 s
   // measured: the blind pilot needs the second jam to choose).
   EXPECT_GE(Metric(on, "stalled_at_s"), 0.0);
   EXPECT_GE(Metric(off, "stalled_at_s"), 0.0);

@@ -68,7 +68,7 @@ INSTANTIATE_TEST_SUITE_P(
         Variant{"mass_9_slot_left_03", "box_slot_d2_10.5kg", {"world.box.mass_kg=9", "world.slot.pose=[2.9,-0.8,-45]"}},
         // Destination 3: the turn round in π_y(D) is planned from the slot seen, not fixed.
         Variant{"d3_slot_left_03", "box_slot_d3_7.5kg", {"world.slot.pose=[-2.4,-0.8,180]"}},
-        // Beyond the ranges, from scenarios/batches/slot_generalise.yaml (153 of 153
+        // Beyond the ranges, from scenarios/batches/slot_generalise.yaml (152 of 153
         // seated): a 45° turn left, a 60° turn right, a destination 3 slot 0.4 m further.
         Variant{"slot_left_45", "box_slot_d1_10.5kg", {"world.slot.pose=[2.7,1.3,45]"}},
         Variant{"slot_right_60_mass_7_5",
@@ -76,18 +76,18 @@ INSTANTIATE_TEST_SUITE_P(
                 {"world.box.mass_kg=7.5", "world.slot.pose=[2.9,-1.1,-60]"}},
         Variant{
             "d3_slot_further_mass_5", "box_slot_d3_10.5kg", {"world.box.mass_kg=5", "world.slot.pose=[-2.8,-1.1,180]"}},
-        // With the operator's variability on, these seeds bring the box to the
-        // bay's mouth turned 15–25°, caught on a side wall's end: the pilot
-        // feels the stall, goes round to the caught side and nudges it clear.
-        // Seed 2 is caught on the left and then on the right. (d2 5 kg seed 9 was
-        // the case for both sides until the walls took the box's friction; it
-        // now slides in.)
-        Variant{"caught_turned_seed4",
-                "box_slot_d2_10.5kg",
-                {"seed=4", "operator.motor_noise_rad=0.002", "operator.sway_rad=0.01"}},
-        Variant{"caught_both_sides_seed2",
-                "box_slot_d2_10.5kg",
-                {"seed=2", "operator.motor_noise_rad=0.002", "operator.sway_rad=0.01"}}),
+        // A box caught on a side wall's open end at the bay's mouth: the pilot feels the
+        // stall, goes round to the caught side and nudges it clear. Since the path's aim
+        // point stays 0.5 m ahead (docs/slotting_notes.md, session 15), no run of d1 or d2
+        // (three masses × seeds 1–20) or of slot_generalise.yaml reaches the mouth caught;
+        // these put the box on the bay's axis 0.6 m before the seat, turned 20° right or
+        // left of it, so that the first push catches it on the right or the left wall.
+        Variant{"caught_right_turned_20",
+                "box_slot_d1_10.5kg",
+                {"world.box.pose=[2.156,0.446,5]", "world.robot.pose=[1.46,0.385,5]"}},
+        Variant{"caught_left_turned_20",
+                "box_slot_d1_10.5kg",
+                {"world.box.pose=[2.156,0.446,45]", "world.robot.pose=[1.66,-0.05,45]"}}),
     [](const ::testing::TestParamInfo<Variant>& i) { return std::string(i.param.name); });
 
 // The last centimetres into the seat (destination 1's 10.5 kg box placed 8 cm short of it):
