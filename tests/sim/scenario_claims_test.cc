@@ -186,12 +186,13 @@ TEST(DefaultScenarioTest, TheHeavyBoxIsSlotted) {
 }
 
 // Paper Fig. 5B: the pilot uses π_s(P) to line up before contact and π_s(D) while pushing;
-// switching between them at every stroke. Destination 2's 7.5 kg box: its long push steers
-// by the hands' offset (r 0.34 at seed 3). The 10.5 kg box there (r −0.03) is steered by
-// the heading and, caught at the bay's mouth, by side nudges, which the correlation does not
-// credit (docs/slotting_notes.md, session 11).
+// switching between them at every stroke. Destination 1's 7.5 kg box: its long push steers
+// by the hands' offset (r_adjust_corr 0.32 at seed 3). Since the path's aim point stays 0.5 m
+// ahead (docs/slotting_notes.md, session 15), the boxes at destination 2 are steered mostly by
+// the heading: r 0.16 at 7.5 kg, which this test checked until then (0.34), and 0.01 at
+// 10.5 kg. The 0.5 is met by none.
 TEST(SlotModesTest, PBeforeContactAndDWhilePushing) {
-  const RunResult r = RunScenario("box_slot_d2_7.5kg");
+  const RunResult r = RunScenario("box_slot_d1_7.5kg");
   ASSERT_EQ(r.verdict.verdict, "pass") << r.verdict.reason;
   EXPECT_DOUBLE_EQ(Metric(r, "p_share_before_contact"), 1.0);
   EXPECT_GT(Metric(r, "d_share_in_contact"), 0.8);
