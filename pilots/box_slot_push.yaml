@@ -101,9 +101,10 @@
 # robot stood up, the hands left the face and the probe felt 0.67 N·m, under the 1 N·m that
 # says "held". Without feedback (feedback.moment_gain 0) the probe feels nothing; when the box
 # jams again where it jammed before (jams_here_at_least, remembered), the pilot tries the side
-# nudges blind, in its own order: the right at the second jam there, the left at the third. The eases after a caught or beside push hand over to π_s(P) below
+# nudges blind, in its own order: the right at the second jam there, the left at the third. The eases after a caught or beside push, and `stop`, hand over to π_s(P) below
 # 0.8 m/s: an upright robot rolled back from the box at a steady 0.6–0.7 m/s in π_s(D), which
-# does not brake it, 2.4–2.7 m to the 4 s timeout.
+# does not brake it, 2.4–2.7 m to the 4 s timeout (in `stop` after the seat, 2.7 m at d1
+# 10.5 kg: most of its robot path; docs/slotting_notes.md, session 16).
 name: box_slot
 settings: {reaction_delay_s: 0.15, balance: {pitch_omega_n: 8}}
 phases:
@@ -150,7 +151,7 @@ phases:
     behaviour: back_off
     modes: {s: D}
     params: {ease_s: 0.45, retract_s: 0.5, retract: 0.9, speed_m_s: 0.0, hand_spread_m: -0.09, hand_down_m: 0.55}
-    until: {elapsed_s: 1.1, pitch_below_rad: 0.035, speed_below: 0.6, force_below_n: 15, box_gap_above_m: 0.03, timeout_s: 4}
+    until: {elapsed_s: 1.1, pitch_below_rad: 0.035, speed_below: 0.8, force_below_n: 15, box_gap_above_m: 0.03, timeout_s: 4}
     next: back_off
   - name: release
     behaviour: back_off
