@@ -99,7 +99,11 @@
 # button, modes.fb: on in probe_right; paper §V-C) and lets go of it in the phases after it
 # (fb: off). It leans in at 0.1 rad: the long push stalls at 0.26 rad of pitch, and at 0.06 the
 # robot stood up, the hands left the face and the probe felt 0.67 N·m, under the 1 N·m that
-# says "held". Without feedback (feedback.moment_gain 0) the probe feels nothing; when the box
+# says "held". The held-side nudges keep the elbows bent (hands 0.25 m forward and 0.5 m down,
+# within the operator's 0.58 m reach; the push posture's 0.30 and 0.55 is out of it): a
+# straight arm carries a push along itself in its links, which no motor feels, so the hand
+# force the robot estimates and feeds back (Eq. 25) missed it: two thirds of the stuck box's
+# hand-force error came from the nudge (docs/stuck_box_notes.md). Without feedback (feedback.moment_gain 0) the probe feels nothing; when the box
 # jams again where it jammed before (jams_here_at_least, remembered), the pilot tries the side
 # nudges blind, in its own order: the right at the second jam there, the left at the third. The eases after a caught or beside push, and `stop`, hand over to π_s(P) below
 # 0.8 m/s: an upright robot rolled back from the box at a steady 0.6–0.7 m/s in π_s(D), which
@@ -215,7 +219,7 @@ phases:
   - name: held_right_nudge
     behaviour: nudge
     modes: {s: D}
-    params: {hand_spread_m: -0.09, hand_down_m: 0.55, face: right, speed_m_s: 0.05, moved_m: 0.12, stuck_s: 4,
+    params: {hand_spread_m: -0.09, hand_forward_m: 0.25, hand_down_m: 0.5, face: right, speed_m_s: 0.05, moved_m: 0.12, stuck_s: 4,
              ramp_rad_s: 0.004, k_lean: 0.6, ki_lean: 0.3, lean_ff_rad: 0.03, max_lean_rad: 0.15, min_lean_rad: 0.0}
     until: {behaviour_done: true}
   - name: held_right_release
@@ -255,7 +259,7 @@ phases:
   - name: held_left_nudge
     behaviour: nudge
     modes: {s: D}
-    params: {hand_spread_m: -0.09, hand_down_m: 0.55, face: left, speed_m_s: 0.05, moved_m: 0.12, stuck_s: 4,
+    params: {hand_spread_m: -0.09, hand_forward_m: 0.25, hand_down_m: 0.5, face: left, speed_m_s: 0.05, moved_m: 0.12, stuck_s: 4,
              ramp_rad_s: 0.004, k_lean: 0.6, ki_lean: 0.3, lean_ff_rad: 0.03, max_lean_rad: 0.15, min_lean_rad: 0.0}
     until: {behaviour_done: true}
   - name: held_left_release

@@ -109,6 +109,23 @@ TEST(SlotFinalPushTest, ABoxShortOfTheSeatIsPushedHomeInOneStrokeWithTheRobotNea
   }
 }
 
+// The stuck box (Fig. 7) with the operator's variability on: the hand force the robot
+// estimates from its arm motors (Eq. 25) and feeds back stays within feedback_fidelity's 20 %
+// through the probe and the side nudge. The nudge keeps its elbows bent: with the push
+// posture's out-of-reach hand target the arms were straight, a push along them reached no
+// motor, and this seed read 21 % (12.8 % now; 9.5–14.5 % over seeds 1–10,
+// docs/stuck_box_notes.md).
+TEST(StuckBoxFidelityTest, TheEstimatedHandForceHoldsThroughTheNudgeWithTheVariability) {
+  const RunResult r =
+      RunScenario("box_slot_stuck_7.5kg", {"seed=1", "operator.motor_noise_rad=0.002", "operator.sway_rad=0.01"});
+  ASSERT_FALSE(r.error) << r.error_reason;
+  EXPECT_EQ(r.verdict.verdict, "pass") << Failing(r);
+  EXPECT_TRUE(Crit(r, "feedback_fidelity").pass) << Crit(r, "feedback_fidelity").reason;
+  EXPECT_LT(Metric(r, "hand_force_error_rms_fraction"), 0.16);
+  EXPECT_GT(Metric(r, "moment_correlation"), 0.95);
+  EXPECT_GT(Metric(r, "freed_after_felt_s"), 0.0);
+}
+
 // The seed sweep (scenarios/batches/slot_seeds.yaml) is not ten copies of one run: with its
 // variability on, two seeds give two different runs, and one seed twice gives the same run.
 TEST(SlotSeedSweepTest, VariabilityMakesSeedsDiffer) {
