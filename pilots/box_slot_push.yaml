@@ -103,7 +103,12 @@
 # within the operator's 0.58 m reach; the push posture's 0.30 and 0.55 is out of it): a
 # straight arm carries a push along itself in its links, which no motor feels, so the hand
 # force the robot estimates and feeds back (Eq. 25) missed it: two thirds of the stuck box's
-# hand-force error came from the nudge (docs/stuck_box_notes.md). Without feedback (feedback.moment_gain 0) the probe feels nothing; when the box
+# hand-force error came from the nudge (docs/stuck_box_notes.md). Going round to the held side
+# is most of the time from the felt moment to a freed box (issue 18 asks 15 s): the line-up
+# drives there at 0.3 m/s, stands 0.4 m off the side face (0.5 before) and creeps in at 0.1
+# m/s (0.05, as behind the box: 7 s of creep), and the nudge leans in at 0.01 rad/s (0.004),
+# which together free it 21–27 s after the felt moment instead of 27–34 s. Backing off only
+# 0.25 m before going round (0.45) saved more and fell in the turn next to the box. Without feedback (feedback.moment_gain 0) the probe feels nothing; when the box
 # jams again where it jammed before (jams_here_at_least, remembered), the pilot tries the side
 # nudges blind, in its own order: the right at the second jam there, the left at the third. The eases after a caught or beside push, and `stop`, hand over to π_s(P) below
 # 0.8 m/s: an upright robot rolled back from the box at a steady 0.6–0.7 m/s in π_s(D), which
@@ -213,14 +218,14 @@ phases:
   - name: held_right_line_up
     behaviour: line_up
     modes: {s: P, y: P, a: P}
-    params: {hand_spread_m: -0.09, hand_down_m: 0.55, face: right, standoff_m: 0.5, turn_tol_rad: 0.03, steer_lead: 0.3, yaw_gain_per_s: 1.0,
-             tol_m: 0.02, align_tol_rad: 0.1, done_gap_m: 0.03, mind_reach: true}
+    params: {hand_spread_m: -0.09, hand_down_m: 0.55, face: right, standoff_m: 0.4, turn_tol_rad: 0.03, steer_lead: 0.3, yaw_gain_per_s: 1.0,
+             tol_m: 0.02, align_tol_rad: 0.1, done_gap_m: 0.03, mind_reach: true, creep_m_s: 0.1, speed_m_s: 0.3}
     until: {behaviour_done: true, timeout_s: 40}
   - name: held_right_nudge
     behaviour: nudge
     modes: {s: D}
     params: {hand_spread_m: -0.09, hand_forward_m: 0.25, hand_down_m: 0.5, face: right, speed_m_s: 0.05, moved_m: 0.12, stuck_s: 4,
-             ramp_rad_s: 0.004, k_lean: 0.6, ki_lean: 0.3, lean_ff_rad: 0.03, max_lean_rad: 0.15, min_lean_rad: 0.0}
+             ramp_rad_s: 0.01, k_lean: 0.6, ki_lean: 0.3, lean_ff_rad: 0.03, max_lean_rad: 0.15, min_lean_rad: 0.0}
     until: {behaviour_done: true}
   - name: held_right_release
     behaviour: back_off
@@ -253,14 +258,14 @@ phases:
   - name: held_left_line_up
     behaviour: line_up
     modes: {s: P, y: P, a: P}
-    params: {hand_spread_m: -0.09, hand_down_m: 0.55, face: left, standoff_m: 0.5, turn_tol_rad: 0.03, steer_lead: 0.3, yaw_gain_per_s: 1.0,
-             tol_m: 0.02, align_tol_rad: 0.1, done_gap_m: 0.03, mind_reach: true}
+    params: {hand_spread_m: -0.09, hand_down_m: 0.55, face: left, standoff_m: 0.4, turn_tol_rad: 0.03, steer_lead: 0.3, yaw_gain_per_s: 1.0,
+             tol_m: 0.02, align_tol_rad: 0.1, done_gap_m: 0.03, mind_reach: true, creep_m_s: 0.1, speed_m_s: 0.3}
     until: {behaviour_done: true, timeout_s: 40}
   - name: held_left_nudge
     behaviour: nudge
     modes: {s: D}
     params: {hand_spread_m: -0.09, hand_forward_m: 0.25, hand_down_m: 0.5, face: left, speed_m_s: 0.05, moved_m: 0.12, stuck_s: 4,
-             ramp_rad_s: 0.004, k_lean: 0.6, ki_lean: 0.3, lean_ff_rad: 0.03, max_lean_rad: 0.15, min_lean_rad: 0.0}
+             ramp_rad_s: 0.01, k_lean: 0.6, ki_lean: 0.3, lean_ff_rad: 0.03, max_lean_rad: 0.15, min_lean_rad: 0.0}
     until: {behaviour_done: true}
   - name: held_left_release
     behaviour: back_off
