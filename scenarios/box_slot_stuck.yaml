@@ -4,12 +4,14 @@
 # right edge by 2 cm, so the first push jams the box's far right corner on it. Moment feedback
 # is on request, as the paper's operator asked for it (§V-C, Eq. 26: K_fb 0.5, contact-only,
 # moment_switch: button): the pilot presses the button for its one-hand probe, feels which side
-# is held, lets go, and nudges the box off the rail before slotting on, with the slotting
-# scenarios' long-push pilot (pilots/box_slot_push.yaml; the stroke pilot, pilots/box_slot.yaml,
-# did until 2026-12-18 and seated it at 241.5 s). Seated at 111.6 s, the moment felt at 14.0 s
-# and the box freed 30.5 s later. Graded as destination 1 and on feedback_fidelity: the felt moment
-# must follow the true one (the probe straightens the arm onto its elbow stop, which the
-# estimator weights out). The ablation without moment feedback: box_slot_stuck_no_moment.yaml.
+# is held, lets go, goes round to that side and nudges the box off the rail, elbows bent,
+# before slotting on, with the slotting scenarios' long-push pilot (pilots/box_slot_push.yaml;
+# the stroke pilot, pilots/box_slot.yaml, did until 2026-12-18 and seated it at 241.5 s).
+# Seated at 101.5 s, the moment felt at 14.0 s and the box freed 24.4 s later; over seeds 1–10
+# with the variability on, 10/10 in 86–101–115 s, no falls (docs/stuck_box_notes.md). Graded as
+# destination 1 and on feedback_fidelity: the felt moment must follow the true one (the probe
+# straightens the arm onto its elbow stop, which the estimator weights out; the nudge keeps its
+# elbows bent, since a straight arm hides a push along it from Eq. 25). The ablation without moment feedback: box_slot_stuck_no_moment.yaml.
 name: box_slot_stuck
 description: Slot the 10.5 kg box past a hidden obstacle that catches its far right corner.
 task: box_slot

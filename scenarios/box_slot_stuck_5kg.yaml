@@ -1,7 +1,7 @@
 # The stuck box (paper Fig. 7) with a 5 kg box: box_slot_stuck.yaml's hidden rail, pilot and
-# moment feedback on request (K_fb 0.5), the box lighter. Seated at 101.8 s at seed 3, the box
-# freed 26.9 s after the felt moment; over seeds 1–10 with the variability on, 10/10 seated in
-# 102–127 s, no falls (docs/stuck_box_notes.md).
+# moment feedback on request (K_fb 0.5), the box lighter. Seated at 96.5 s at seed 3, the box
+# freed 22.2 s after the felt moment; over seeds 1–10 with the variability on, 10/10 seated in
+# 93–117 s, no falls (docs/stuck_box_notes.md).
 name: box_slot_stuck_5kg
 description: Slot the 5 kg box past a hidden obstacle that catches its far right corner.
 task: box_slot

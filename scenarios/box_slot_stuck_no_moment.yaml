@@ -3,11 +3,11 @@
 # never learns which corner is held. It still has its eyes: when the box jams again where it
 # jammed before, it tries its other strategies in its own order, blind — the side nudge from
 # the right at the second jam there, from the left at the third (pilots/box_slot_push.yaml).
-# Here the right nudge frees the box, a jam later than the felt probe does: freed 57.1 s after
-# its first stall against 37.0 s with feedback (freed_after_stall_s), seated at 135.8 s (111.6 s
-# with feedback). Over seeds 1–10 with the human variability on: 9/10 seated (seed 6 seats the box
-# and falls backing away from it, at 136 s) against 10/10 felt, freed 55–61 s after the stall blind
-# against 35–39 s felt, a median seat at 135 s against 114 s (docs/stuck_box_notes.md).
+# Here the right nudge frees the box, a jam later than the felt probe does: freed 50.4 s after
+# its first stall against 29.6 s with feedback (freed_after_stall_s), seated at 122.5 s (101.5 s
+# with feedback). Over seeds 1–10 with the human variability on: 9/10 seated (seed 2 seats the box
+# at 127.4 s and falls 2.5 s later, a wheel spinning) against 10/10 felt, freed 48–52 s after the
+# stall blind against 26–32 s felt, a median seat at 123 s against 101 s (docs/stuck_box_notes.md).
 name: box_slot_stuck_no_moment
 description: The stuck box without moment feedback; freed blind, a jam later.
 task: box_slot
