@@ -108,7 +108,8 @@
 # drives there at 0.3 m/s, stands 0.4 m off the side face (0.5 before) and creeps in at 0.1
 # m/s (0.05, as behind the box: 7 s of creep), and the nudge leans in at 0.01 rad/s (0.004),
 # which together free it 21–27 s after the felt moment instead of 27–34 s. Backing off only
-# 0.25 m before going round (0.45) saved more and fell in the turn next to the box. Without feedback (feedback.moment_gain 0) the probe feels nothing; when the box
+# 0.25 m before going round (0.45) saved more and fell going round the box.
+# Without feedback (feedback.moment_gain 0) the probe feels nothing; when the box
 # jams again where it jammed before (jams_here_at_least, remembered), the pilot tries the side
 # nudges blind, in its own order: the right at the second jam there, the left at the third. The eases after a caught or beside push, and `stop`, hand over to π_s(P) below
 # 0.8 m/s: an upright robot rolled back from the box at a steady 0.6–0.7 m/s in π_s(D), which
